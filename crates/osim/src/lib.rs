@@ -1,1 +1,4 @@
-//! placeholder
+//! Reads OpenSim `.osim` documents (3.x and 4.x) into a typed, validated model.
+#![warn(missing_docs)]
+
+pub mod xml;
