@@ -1,0 +1,55 @@
+//! Wrap objects: the shared result types and one file per surface.
+//!
+//! CONTRACT (shared by the files of this module): every `wrap_*` function takes the two path
+//! points `p1`, `p2` of one path segment **expressed in the wrap object's own frame** (metres) and
+//! returns a [`WrapOutcome`]. Tangent points in the result are in the same frame.
+
+use nalgebra::Vector3;
+
+/// Which side of a wrap object a path may wrap over (OpenSim `quadrant`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quadrant {
+    /// `all` (also OpenSim's "Unassigned"): no restriction.
+    All,
+    /// `+x`, `+y` or `+z`: axis index 0, 1 or 2, positive side.
+    Positive(usize),
+    /// `-x`, `-y` or `-z`: axis index 0, 1 or 2, negative side.
+    Negative(usize),
+}
+
+/// How an ellipsoid wrap chooses its wrapping plane (OpenSim `PathWrap.method`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WrapMethod {
+    /// `hybrid` (default): blend of the Frans and fan methods.
+    Hybrid,
+    /// `midpoint`: plane through the chord midpoint.
+    Midpoint,
+    /// `axial`: Frans method only.
+    Axial,
+}
+
+/// Where a segment wraps over a surface.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WrapResult {
+    /// First tangent point (on the `p1` side), wrap frame, m.
+    pub r1: Vector3<f64>,
+    /// Second tangent point (on the `p2` side), wrap frame, m.
+    pub r2: Vector3<f64>,
+    /// Length of the path over the surface between `r1` and `r2`, m.
+    pub surface_length: f64,
+    /// Points along the surface path from `r1` to `r2` (for display and checks; may be empty).
+    pub surface_points: Vec<Vector3<f64>>,
+}
+
+/// OpenSim's wrap return codes, with the wrap geometry where there is one.
+#[derive(Clone, Debug, PartialEq)]
+pub enum WrapOutcome {
+    /// An end point lies inside the object: no wrap.
+    InsideRadius,
+    /// The segment does not wrap.
+    NoWrap,
+    /// The segment wraps although the straight line does not intersect the object (quadrant case).
+    Wrapped(WrapResult),
+    /// The straight segment intersects the object: it must wrap.
+    Mandatory(WrapResult),
+}
