@@ -53,3 +53,5 @@ pub enum WrapOutcome {
     /// The straight segment intersects the object: it must wrap.
     Mandatory(WrapResult),
 }
+
+pub mod ellipsoid;

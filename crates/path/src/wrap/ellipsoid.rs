@@ -1,0 +1,1 @@
+//! WrapEllipsoid (being written).
