@@ -1,0 +1,87 @@
+//! Exact text form of `f64` values.
+
+/// Formats `x` as the shortest decimal text that parses back to exactly `x`.
+///
+/// Plain notation (`0.1`, `-3.141592653589793`, `12`) for 1e-5 ≤ |x| < 1e16 and for 0,
+/// otherwise scientific (`1e-300`, `1.5e20`); `NaN`, `inf`, `-inf` for non-finite values.
+/// C++ `std::stod` and `istream >> double` (OpenSim's readers) parse every finite form;
+/// OpenSim's `TimeSeriesTable` reads the non-finite ones as NaN.
+pub fn format_f64(x: f64) -> String {
+    if x.is_nan() {
+        return "NaN".to_string();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 { "inf" } else { "-inf" }.to_string();
+    }
+    let a = x.abs();
+    if a == 0.0 || (1e-5..1e16).contains(&a) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// Parses one numeric field as OpenSim files write them (`1.5`, `-2e-3`, `NaN`, `inf`).
+pub fn parse_f64(field: &str) -> Option<f64> {
+    let f = field.trim();
+    if f.is_empty() {
+        return None;
+    }
+    f.parse::<f64>().ok().or_else(|| {
+        // glibc prints "-nan"; accept it as NaN.
+        f.eq_ignore_ascii_case("-nan").then_some(f64::NAN)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shortest_round_trip() {
+        // Tolerance: exact (bitwise) — the writer must lose nothing.
+        let mut x: f64 = 0.1234567890123456789;
+        let specials = [
+            0.0,
+            -0.0,
+            1.0 / 3.0,
+            std::f64::consts::PI,
+            1e-300,
+            -2.2250738585072014e-308,
+            5e-324,
+            f64::MAX,
+            1e16,
+            9.999999999999998e15,
+            1e-5,
+            9.99999e-6,
+        ];
+        for &s in &specials {
+            let t = format_f64(s);
+            assert_eq!(parse_f64(&t).unwrap().to_bits(), s.to_bits(), "{s} -> {t}");
+        }
+        for _ in 0..10_000 {
+            // simple LCG-driven bit patterns over many exponents
+            x = f64::from_bits(
+                x.to_bits()
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1),
+            );
+            if !x.is_finite() {
+                continue;
+            }
+            let t = format_f64(x);
+            assert_eq!(
+                parse_f64(&t).unwrap().to_bits(),
+                x.to_bits(),
+                "{x:e} -> {t}"
+            );
+        }
+        assert_eq!(format_f64(0.1), "0.1");
+        assert_eq!(format_f64(1e-300), "1e-300");
+        assert!(parse_f64("NaN").unwrap().is_nan());
+        assert!(parse_f64("-nan").unwrap().is_nan());
+        assert_eq!(parse_f64("-inf"), Some(f64::NEG_INFINITY));
+        assert_eq!(parse_f64("x"), None);
+        assert_eq!(parse_f64(""), None);
+    }
+}
