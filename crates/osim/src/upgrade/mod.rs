@@ -1,0 +1,145 @@
+//! Upgrades older OpenSim document layouts (2.x and 3.x, Versions 20000–30516) and early 4.x
+//! documents (40000–40599) to the layout of a Version 40600 document, on the XML tree, so that
+//! the typed reader only ever sees one layout.
+//!
+//! # How OpenSim does it, and how we do it
+//! OpenSim upgrades while it deserializes: `Model::updateFromXMLNode` first restructures the
+//! whole model element (joints out of bodies, ground body → `Ground`, `FrameSet` →
+//! `components`), then every object rewrites its own element just before its properties are read
+//! (`Body`, `Joint`, `CustomJoint`, `Coordinate`, the path points, `ContactGeometry`, `Force`,
+//! `Muscle`, `Constraint`, `Controller`, `TwoFrameLinker`, …, and finally `Component`, which
+//! fixes names and the connector/socket syntax). We do the same steps, in the same order, on the
+//! [`Element`] tree:
+//!
+//! 1. type renames (`NaturalCubicSpline`→`SimmSpline`, `MusclePoint`→`PathPoint`, …, see
+//!    [`tree::TYPE_RENAMES`]);
+//! 2. the model-level restructuring ([`model`]);
+//! 3. a walk over the model in OpenSim's property order (`components`, `Ground`, `BodySet`,
+//!    `JointSet`, `ConstraintSet`, `MarkerSet`, `ForceSet`, …) applying each object's own steps
+//!    and then the component steps, parent before children ([`objects`]);
+//! 4. the legacy `<defaults>` block ([`defaults`]);
+//! 5. controllers' `actuator_list` → `socket_actuators` (Version 40600).
+//!
+//! Numbers that OpenSim's upgrade moves from one element into a new one (inertia scalars, joint
+//! and linker offsets) are re-written with 6 significant digits, as OpenSim's C++ stream does;
+//! see [`tree::fmt_g6`]. Elements that only served display (VisibleObject, colours, display
+//! preferences) are left in place untouched: the typed reader ignores them.
+
+mod defaults;
+mod model;
+mod objects;
+pub(crate) mod tree;
+
+use std::fmt;
+
+use crate::xml::{Element, Pos};
+
+/// The document version OpenSim 4.6 writes; [`upgrade_model`] produces this layout.
+pub const LATEST_VERSION: u32 = 40600;
+
+/// The oldest document version [`upgrade_model`] accepts (OpenSim 2.0).
+pub const OLDEST_SUPPORTED_VERSION: u32 = 20000;
+
+/// A note about something the upgrade changed or could not carry over (as a warning), or the
+/// reason the upgrade failed (as the error of [`upgrade_model`]); located by the element it
+/// concerns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UpgradeNote {
+    /// Where in the source the note applies.
+    pub pos: crate::xml::Pos,
+    /// What happened.
+    pub message: String,
+}
+
+impl UpgradeNote {
+    /// A note at `pos`.
+    pub fn at(pos: Pos, message: impl Into<String>) -> Self {
+        UpgradeNote {
+            pos,
+            message: message.into(),
+        }
+    }
+}
+
+impl fmt::Display for UpgradeNote {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.pos, self.message)
+    }
+}
+
+impl std::error::Error for UpgradeNote {}
+
+/// State shared by the upgrade steps.
+pub(crate) struct Cx {
+    /// The document version being upgraded.
+    pub version: u32,
+    /// Warnings collected so far.
+    pub notes: Vec<UpgradeNote>,
+    /// A copy of the model taken after the joints were upgraded, searched by name when
+    /// 3.x path points name their coordinates (OpenSim's `XMLDocument::findElementWithName`).
+    pub snapshot: Option<Element>,
+}
+
+impl Cx {
+    pub(crate) fn note(&mut self, pos: Pos, message: impl Into<String>) {
+        self.notes.push(UpgradeNote::at(pos, message));
+    }
+}
+
+/// Rewrites `model` (the `<Model>` element of a document whose `OpenSimDocument Version` is
+/// `version`; 10500 when there is no `OpenSimDocument` root) in place into the layout of a
+/// Version 40600 document (which is the 40000 layout plus `GeometryPath name="path"` and
+/// controllers' `socket_actuators`). Does nothing for `version >= 40600`; it is safe (and
+/// intended) to call it for every document below 40600, 4.x included.
+///
+/// Returns warnings (things OpenSim also does silently or with a log line, such as renaming a
+/// component whose name contains whitespace, or ignoring an unusable `<defaults>` entry).
+///
+/// Errors, located by the element they concern: versions below
+/// [`OLDEST_SUPPORTED_VERSION`]; a 3.x joint without `<parent_body>` or whose parent body does
+/// not exist; offsets or inertias that are not numbers; a `PrescribedController` naming an
+/// actuator that does not exist.
+pub fn upgrade_model(model: &mut Element, version: u32) -> Result<Vec<UpgradeNote>, UpgradeNote> {
+    if version >= LATEST_VERSION {
+        return Ok(Vec::new());
+    }
+    if version < OLDEST_SUPPORTED_VERSION {
+        return Err(UpgradeNote::at(
+            model.pos,
+            format!(
+                "OpenSimDocument Version {version} (OpenSim 1.x, or no OpenSimDocument root, \
+                 which means 10500) is not supported: handsim reads Versions \
+                 {OLDEST_SUPPORTED_VERSION} (OpenSim 2.0) to {LATEST_VERSION}; open and re-save \
+                 the file with OpenSim 3.3 or 4.x to convert it"
+            ),
+        ));
+    }
+    let mut cx = Cx {
+        version,
+        notes: Vec::new(),
+        snapshot: None,
+    };
+    let defaults = model.take_child("defaults");
+    let defaults = defaults.map(|d| defaults::prepare(d, &mut cx));
+    rename_types(model);
+    model::restructure(model, &mut cx)?;
+    objects::upgrade_model_tree(model, &mut cx)?;
+    if let Some(d) = defaults {
+        defaults::apply(model, d, &mut cx)?;
+    }
+    objects::controllers_actuator_lists(model, &mut cx)?;
+    Ok(cx.notes)
+}
+
+/// Applies [`tree::TYPE_RENAMES`] to every element below (and including) `el`.
+pub(crate) fn rename_types(el: &mut Element) {
+    if let Some(new) = tree::renamed_type(&el.name) {
+        el.name = new.to_string();
+    }
+    for c in &mut el.children {
+        rename_types(c);
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,1 @@
+//! Unit tests of the upgrade steps on tiny inline documents.
