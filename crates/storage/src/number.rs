@@ -40,7 +40,7 @@ mod tests {
     #[test]
     fn shortest_round_trip() {
         // Tolerance: exact (bitwise) — the writer must lose nothing.
-        let mut x: f64 = 0.1234567890123456789;
+        let mut x: f64 = 0.123_456_789_012_345_68;
         let specials = [
             0.0,
             -0.0,

@@ -349,15 +349,11 @@ impl Parser<'_> {
                 h.in_degrees_key = Some(v);
             }
             "version" => h.has_version = true,
-            "datatype" => {
-                if value != "double" {
-                    return Err(self.err(
-                        ln,
-                        format!(
-                            "DataType={value}: only scalar tables (DataType=double) are supported"
-                        ),
-                    ));
-                }
+            "datatype" if value != "double" => {
+                return Err(self.err(
+                    ln,
+                    format!("DataType={value}: only scalar tables (DataType=double) are supported"),
+                ));
             }
             _ => {}
         }
