@@ -1,0 +1,231 @@
+#!/usr/bin/env python3
+"""OpenSim 4.6 oracle for handsim's WrapEllipsoid port.
+
+Run with ``${HANDSIM_PYTHON:-python3} tools/oracle/wrap_ellipsoid_cases.py`` from the
+repository root. Writes ``tests/reference/wrap/ellipsoid_cases.json``.
+
+For every (dimensions, quadrant) configuration a tiny model is built: ground carries one
+WrapEllipsoid (seeded translation and xyz_body_rotation); two bodies hang from ground on
+FreeJoints; three PathActuators (methods hybrid, midpoint, axial) each run from the origin of
+body A to the origin of body B and wrap over the ellipsoid. Each end point is placed by setting
+the FreeJoint translations, so the path points are known exactly in ground. For each placement
+we record, per method, OpenSim's total path length and the PathWrapPoint locations, plus the
+two path end points, all converted into the ellipsoid's own frame with the wrap object's own
+SimTK transform (the same ``shiftBaseStationToFrame`` OpenSim's ``wrapPathSegment`` uses).
+
+Placements (in units of the semi-axes, before the pose is applied; seeded, deterministic):
+  * "through": a chord through an interior point (mandatory wrap),
+  * "graze": a chord through a point just inside/outside the surface (near-tangent),
+  * "clear": a chord whose closest point is well outside (no wrap),
+  * "inside": one end point inside the ellipsoid (insideRadius),
+  * "axis": chords lying in coordinate planes (exercises the special-case branches),
+  * "radial": both end points on one ray from the centre (collinear, no wrap),
+  * "onsurface": p1 on the surface (within OpenSim's 1e-4 tolerance), chord through the body.
+"""
+
+import json
+import math
+import os
+import random
+import sys
+
+import opensim as osim
+
+DIMENSIONS = [
+    ("sphere", (0.02, 0.02, 0.02)),
+    ("FDS", (0.025, 0.013, 0.012)),
+    ("EDM", (0.018, 0.014, 0.008)),
+    ("Elbow_BIC_BRD", (0.015, 0.015, 0.1)),
+    ("Thorax", (0.1, 0.135, 0.08)),
+    ("5thmcp", (0.005, 0.005, 0.0065)),
+    ("DELT1hh", (0.03, 0.1, 0.05)),
+]
+QUADRANTS = ["all", "+x", "-x", "+y", "-y", "+z", "-z"]
+METHODS = ["hybrid", "midpoint", "axial"]
+PLACEMENTS_PER_CONFIG = 24
+
+
+def fmt(x):
+    """Float with 17 significant digits (round-trips exactly)."""
+    return float("%.17g" % x)
+
+
+def vec(v):
+    return [fmt(v[0]), fmt(v[1]), fmt(v[2])]
+
+
+def unit(rng):
+    while True:
+        v = [rng.uniform(-1, 1) for _ in range(3)]
+        n = math.sqrt(sum(c * c for c in v))
+        if 0.1 < n <= 1.0:
+            return [c / n for c in v]
+
+
+def placement(rng, kind, dims):
+    """Two end points in the ellipsoid frame for one placement kind."""
+    a = dims
+    amax = max(a)
+    d = unit(rng)
+    if kind == "axis":
+        axis = rng.randrange(3)
+        d[axis] = 0.0
+        n = math.sqrt(sum(c * c for c in d))
+        d = [c / n for c in d]
+    if kind in ("through", "axis"):
+        s = rng.uniform(0.0, 0.85)
+    elif kind == "graze":
+        s = rng.uniform(0.97, 1.03)
+    elif kind == "clear":
+        s = rng.uniform(1.15, 2.0)
+    else:
+        s = rng.uniform(0.0, 0.6)
+    # centre point q: a random direction scaled onto the ellipsoid surface, times s
+    u = unit(rng)
+    if kind == "axis":
+        u[axis] = 0.0 if rng.random() < 0.5 else rng.uniform(-0.5, 0.5)
+    # make q = s * surface point in direction u
+    k = 1.0 / math.sqrt(sum((u[i] / a[i]) ** 2 for i in range(3)) or 1.0)
+    q = [s * k * u[i] for i in range(3)]
+    if kind == "graze":
+        # move the chord off the surface point along a tangent direction
+        nrm = [q[i] / a[i] ** 2 for i in range(3)]
+        dot = sum(nrm[i] * d[i] for i in range(3)) / sum(c * c for c in nrm)
+        d = [d[i] - dot * nrm[i] for i in range(3)]
+        n = math.sqrt(sum(c * c for c in d))
+        d = [c / n for c in d]
+    s1 = rng.uniform(1.3, 4.0) * amax
+    s2 = rng.uniform(1.3, 4.0) * amax
+    if kind == "radial":
+        p1 = [q[i] * 0.0 + u[i] * k * rng.uniform(1.2, 2.0) for i in range(3)]
+        p2 = [u[i] * k * rng.uniform(2.2, 4.0) for i in range(3)]
+        return p1, p2
+    p1 = [q[i] - s1 * d[i] for i in range(3)]
+    p2 = [q[i] + s2 * d[i] for i in range(3)]
+    if kind == "inside":
+        p1 = [q[i] + 0.3 * s * d[i] * min(a) for i in range(3)]
+    if kind == "onsurface":
+        # p1 on the surface (|residual| < 1e-4 after scaling), the chord through the interior
+        w = unit(rng)
+        kw = 1.0 / math.sqrt(sum((w[i] / a[i]) ** 2 for i in range(3)))
+        p1 = [w[i] * kw * (1.0 + rng.uniform(-2e-5, 2e-5)) for i in range(3)]
+        p2 = [-p1[i] * rng.uniform(1.5, 3.0) + q[i] for i in range(3)]
+    return p1, p2
+
+
+KINDS = ["through", "through", "through", "through", "graze", "graze", "graze",
+         "clear", "inside", "axis", "axis", "radial", "through", "through", "through",
+         "through", "graze", "graze", "graze", "onsurface", "axis", "axis", "through",
+         "graze"]
+
+
+def build_model(name, dims, quadrant, rng):
+    model = osim.Model()
+    model.setName("ell_" + name)
+    model.setGravity(osim.Vec3(0, 0, 0))
+    ground = model.updGround()
+    ell = osim.WrapEllipsoid()
+    ell.setName("ell")
+    ell.set_dimensions(osim.Vec3(*dims))
+    amax = max(dims)
+    trans = [rng.uniform(-0.5, 0.5) * amax for _ in range(3)]
+    rot = [rng.uniform(-math.pi, math.pi) for _ in range(3)]
+    ell.set_translation(osim.Vec3(*trans))
+    ell.set_xyz_body_rotation(osim.Vec3(*rot))
+    ell.set_quadrant(quadrant)
+    ground.addWrapObject(ell)
+    bodies = []
+    for bname in ("A", "B"):
+        b = osim.Body(bname, 1.0, osim.Vec3(0), osim.Inertia(1, 1, 1))
+        j = osim.FreeJoint("j" + bname, ground, b)
+        model.addBody(b)
+        model.addJoint(j)
+        bodies.append(b)
+    acts = []
+    for method in METHODS:
+        act = osim.PathActuator()
+        act.setName("act_" + method)
+        act.addNewPathPoint("p1", bodies[0], osim.Vec3(0))
+        act.addNewPathPoint("p2", bodies[1], osim.Vec3(0))
+        model.addForce(act)
+        path = act.updGeometryPath()
+        path.addPathWrap(ell)
+        path.updWrapSet().get(0).set_method(method)
+        acts.append(act)
+    state = model.initSystem()
+    return model, state, acts, trans, rot
+
+
+def main():
+    out_path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
+        "tests", "reference", "wrap", "ellipsoid_cases.json")
+    rng = random.Random(20260613)
+    cases = []
+    for dname, dims in DIMENSIONS:
+        for quadrant in QUADRANTS:
+            model, state, acts, trans, rot = build_model(dname, dims, quadrant, rng)
+            ell = model.getGround().getWrapObject("ell")
+            pose = ell.getTransform()
+            coords = model.getCoordinateSet()
+            for n in range(PLACEMENTS_PER_CONFIG):
+                kind = KINDS[n % len(KINDS)]
+                pe1, pe2 = placement(rng, kind, dims)
+                pg = [pose.shiftFrameStationToBase(osim.Vec3(*p)) for p in (pe1, pe2)]
+                for bname, g in zip(("A", "B"), pg):
+                    for k, ax in enumerate(("tx", "ty", "tz")):
+                        coords.get("j%s_coord_%d" % (bname, k + 3)).setValue(
+                            state, g[k], False)
+                model.realizePosition(state)
+                # end points as OpenSim's wrapPathSegment sees them
+                pw = [pose.shiftBaseStationToFrame(g) for g in pg]
+                for method, act in zip(METHODS, acts):
+                    path = act.getGeometryPath()
+                    length = act.getLength(state)
+                    cur = path.getCurrentPath(state)
+                    wraps = []
+                    wrap_len = None
+                    for i in range(cur.getSize()):
+                        wp = osim.PathWrapPoint.safeDownCast(cur.get(i))
+                        if wp is not None:
+                            loc = wp.getLocation(state)
+                            wraps.append(vec(pose.shiftBaseStationToFrame(loc)))
+                            if len(wraps) == 2:
+                                wrap_len = wp.getWrapLength(state)
+                    case = {
+                        "config": dname,
+                        "dimensions": [fmt(x) for x in dims],
+                        "quadrant": quadrant,
+                        "method": method,
+                        "kind": kind,
+                        "translation": [fmt(x) for x in trans],
+                        "xyz_body_rotation": [fmt(x) for x in rot],
+                        "p1": vec(pw[0]),
+                        "p2": vec(pw[1]),
+                        "length": fmt(length),
+                        "wrapped": len(wraps) == 2,
+                    }
+                    if len(wraps) == 2:
+                        case["r1"] = wraps[0]
+                        case["r2"] = wraps[1]
+                        case["wrap_length"] = fmt(wrap_len)
+                    cases.append(case)
+    doc = {
+        "generator": "tools/oracle/wrap_ellipsoid_cases.py",
+        "opensim_version": osim.__version__,
+        "units": "metres; p1, p2, r1, r2 in the ellipsoid's own frame",
+        "cases": cases,
+    }
+    os.makedirs(os.path.dirname(out_path), exist_ok=True)
+    # one case per line: small diffs, modest size
+    with open(out_path, "w") as f:
+        head = {k: v for k, v in doc.items() if k != "cases"}
+        f.write(json.dumps(head, sort_keys=True)[:-1] + ', "cases": [\n')
+        for i, c in enumerate(cases):
+            sep = ",\n" if i + 1 < len(cases) else "\n"
+            f.write(json.dumps(c, sort_keys=True, separators=(",", ":")) + sep)
+        f.write("]}\n")
+    print("wrote %d cases to %s" % (len(cases), out_path))
+
+
+if __name__ == "__main__":
+    main()
