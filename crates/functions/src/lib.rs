@@ -1,11 +1,49 @@
 //! OpenSim's function types, evaluated exactly as OpenSim 4.6 evaluates them.
 //!
-//! Every function gives its value and first and second derivatives. Construction validates the
-//! data (lengths, increasing abscissae, ...) and returns a [`FunctionError`] instead of panicking.
+//! Every function gives its value and derivatives. Construction validates the data (lengths,
+//! ordering of abscissae, finiteness, point counts) and returns a [`FunctionError`] instead of
+//! panicking; evaluation never panics and never allocates (a NaN argument gives NaN).
 //!
-//! SKELETON: the data types and constructor signatures below are the contract other crates code
-//! against (the `.osim` reader builds these); evaluation is being written in this crate.
+//! | OpenSim type | constructor | value | outside the data |
+//! |---|---|---|---|
+//! | `Constant` | [`Function::constant`] | `v` | — |
+//! | `LinearFunction` | [`Function::linear`] | `slope·x + intercept` | — |
+//! | `PolynomialFunction` | [`Function::polynomial`] | Horner, highest power first | — |
+//! | `MultiplierFunction` | [`Function::multiplier`] | `f(x)·scale` | as `f` |
+//! | `PiecewiseLinearFunction` | [`Function::piecewise_linear`] | linear interpolation | linear extrapolation |
+//! | `PiecewiseConstantFunction` | [`Function::piecewise_constant`] | `y_k` of the bracketing interval | end values |
+//! | `SimmSpline` (`NaturalCubicSpline`) | [`Function::simm_spline`] | FMM cubic | **linear** with end slopes |
+//! | `GCVSpline` | [`Function::gcv_spline`] | natural spline of degree `2m−1` | polynomial of degree `m−1` |
+//! | `Sine` | [`Function::sine`] | `A·sin(ωx+φ) + offset` | — |
+//! | `StepFunction` | [`Function::step`] | quintic smooth step | end values |
+//!
+//! Derivatives are requested as OpenSim's `derivComponents`: `orders = [0]` is `∂/∂x₀`,
+//! `[0, 0]` is `∂²/∂x₀²`. For the single-argument types only the number of entries matters (as in
+//! OpenSim); an empty `orders` gives the value. Units are those of the data (OpenSim stores angles
+//! in radians in these functions).
+//!
+//! Where OpenSim loads data it then evaluates as NaN or garbage (a SimmSpline with one point,
+//! decreasing abscissae, too few GCVSpline points) the constructors return an error instead; each
+//! constructor's documentation says what it rejects.
 #![warn(missing_docs)]
+
+mod error;
+mod gcv_spline;
+mod knots;
+mod piecewise_constant;
+mod piecewise_linear;
+mod polynomial;
+mod simm_spline;
+mod sine;
+mod step;
+mod woltring;
+
+pub use error::FunctionError;
+pub use gcv_spline::GcvSpline;
+pub use knots::Knots;
+pub use simm_spline::SimmSpline;
+pub use sine::Sine;
+pub use step::Step;
 
 /// A function of one or more arguments, as an OpenSim `Function` element describes it.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -37,55 +75,255 @@ pub enum Function {
     SimmSpline(SimmSpline),
     /// `GCVSpline`: interpolating/smoothing natural spline of odd degree `2·half_order − 1`.
     GcvSpline(GcvSpline),
+    /// `Sine`: `amplitude·sin(omega·x + phase) + offset`.
+    Sine(Sine),
+    /// `StepFunction`: smooth quintic step between two values.
+    Step(Step),
 }
 
-/// Abscissae and ordinates of a tabulated function.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct Knots {
-    /// Abscissae (strictly increasing after validation).
-    pub x: Vec<f64>,
-    /// Ordinates, same length as `x`.
-    pub y: Vec<f64>,
-}
+impl Function {
+    /// `Constant`: `f(x) = value` for any number of arguments.
+    pub fn constant(value: f64) -> Function {
+        Function::Constant(value)
+    }
 
-/// A SimmSpline with its precomputed cubic coefficients.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct SimmSpline {
-    /// The knots.
-    pub knots: Knots,
-    /// Per-knot coefficients `b, c, d` of `y_k + dx(b + dx(c + dx d))`.
-    pub b: Vec<f64>,
-    /// See `b`.
-    pub c: Vec<f64>,
-    /// See `b`.
-    pub d: Vec<f64>,
-}
+    /// `LinearFunction`: `f(x) = slope·x + intercept`.
+    pub fn linear(slope: f64, intercept: f64) -> Function {
+        Function::Linear { slope, intercept }
+    }
 
-/// A GCVSpline with its fitted representation.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct GcvSpline {
-    /// Half order m (degree 2m − 1).
-    pub half_order: usize,
-    /// Error variance used for the fit (0 = interpolating).
-    pub error_variance: f64,
-    /// The data points.
-    pub knots: Knots,
-    /// Spline coefficients (layout defined by the implementation).
-    pub coefficients: Vec<f64>,
-}
+    /// `PolynomialFunction` with coefficients **highest power first**:
+    /// `[c0, c1, c2]` is `c0·x² + c1·x + c2`.
+    ///
+    /// Rejects non-finite coefficients. An empty list is accepted and evaluates to 0, as in
+    /// Simbody.
+    pub fn polynomial(coeffs_highest_first: Vec<f64>) -> Result<Function, FunctionError> {
+        knots::check_finite("PolynomialFunction", "coefficients", &coeffs_highest_first)?;
+        Ok(Function::Polynomial(coeffs_highest_first))
+    }
 
-/// Invalid function data.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-pub enum FunctionError {
-    /// `x` and `y` differ in length.
-    #[error("x has {x} values but y has {y}")]
-    LengthMismatch {
-        /// Length of x.
-        x: usize,
-        /// Length of y.
-        y: usize,
-    },
-    /// Any other problem, described.
-    #[error("{0}")]
-    Invalid(String),
+    /// `MultiplierFunction`: `f(x)·scale`, derivatives `f⁽ⁿ⁾(x)·scale`.
+    pub fn multiplier(function: Function, scale: f64) -> Function {
+        Function::Multiplier {
+            function: Box::new(function),
+            scale,
+        }
+    }
+
+    /// `PiecewiseLinearFunction` through `(x_i, y_i)`.
+    ///
+    /// Needs at least 2 finite points with non-decreasing `x` (a repeated abscissa gives a segment
+    /// whose width is floored at 1e-7, as in OpenSim). Rejected although OpenSim loads them: fewer
+    /// than 2 points (OpenSim reads out of bounds) and decreasing `x`.
+    pub fn piecewise_linear(x: Vec<f64>, y: Vec<f64>) -> Result<Function, FunctionError> {
+        Ok(Function::PiecewiseLinear(piecewise_linear::knots(x, y)?))
+    }
+
+    /// `PiecewiseConstantFunction` through `(x_i, y_i)`: at least 1 finite point, non-decreasing
+    /// `x`.
+    pub fn piecewise_constant(x: Vec<f64>, y: Vec<f64>) -> Result<Function, FunctionError> {
+        Ok(Function::PiecewiseConstant(piecewise_constant::knots(
+            x, y,
+        )?))
+    }
+
+    /// `SimmSpline` (FMM cubic spline) through `(x_i, y_i)`; see [`SimmSpline::new`] for what is
+    /// accepted (n ≥ 2, non-decreasing finite x) and why n = 1 is rejected.
+    pub fn simm_spline(x: Vec<f64>, y: Vec<f64>) -> Result<Function, FunctionError> {
+        Ok(Function::SimmSpline(SimmSpline::new(x, y)?))
+    }
+
+    /// `GCVSpline` of half order `half_order` (degree `2·half_order − 1`) fitted with the given
+    /// error variance (0 = interpolate, < 0 = generalized cross-validation); see
+    /// [`GcvSpline::new`].
+    pub fn gcv_spline(
+        half_order: usize,
+        error_variance: f64,
+        x: Vec<f64>,
+        y: Vec<f64>,
+    ) -> Result<Function, FunctionError> {
+        Ok(Function::GcvSpline(GcvSpline::new(
+            half_order,
+            error_variance,
+            x,
+            y,
+        )?))
+    }
+
+    /// `Sine`: `amplitude·sin(omega·x + phase) + offset`. Rejects non-finite parameters.
+    pub fn sine(
+        amplitude: f64,
+        omega: f64,
+        phase: f64,
+        offset: f64,
+    ) -> Result<Function, FunctionError> {
+        knots::check_finite("Sine", "parameters", &[amplitude, omega, phase, offset])?;
+        Ok(Function::Sine(Sine {
+            amplitude,
+            omega,
+            phase,
+            offset,
+        }))
+    }
+
+    /// `StepFunction` from `start_value` (up to `start_time`) to `end_value` (from `end_time`
+    /// on). Rejects `start_time == end_time` (Simbody throws) and non-finite parameters.
+    pub fn step(
+        start_time: f64,
+        end_time: f64,
+        start_value: f64,
+        end_value: f64,
+    ) -> Result<Function, FunctionError> {
+        knots::check_finite(
+            "StepFunction",
+            "parameters",
+            &[start_time, end_time, start_value, end_value],
+        )?;
+        if start_time == end_time {
+            return Err(FunctionError::Invalid(format!(
+                "StepFunction: transition_start_time and transition_end_time are both {start_time}; a zero-length transition is illegal"
+            )));
+        }
+        Ok(Function::Step(Step {
+            start_time,
+            end_time,
+            start_value,
+            end_value,
+        }))
+    }
+
+    /// Value `f(x)`. `x` holds the arguments (one for every type but `Constant`, which ignores
+    /// them); a missing argument gives NaN.
+    #[inline]
+    pub fn value(&self, x: &[f64]) -> f64 {
+        if let Function::Constant(v) = self {
+            return *v;
+        }
+        if let Function::Multiplier { function, scale } = self {
+            return function.value(x) * *scale;
+        }
+        match x.first() {
+            Some(&t) => self.value_at(t),
+            None => f64::NAN,
+        }
+    }
+
+    /// Partial derivative of `f` at `x` with respect to the arguments listed in `orders`
+    /// (OpenSim's `derivComponents`: `[0]` = `∂f/∂x₀`, `[0, 0]` = `∂²f/∂x₀²`). An empty `orders`
+    /// gives the value.
+    ///
+    /// Orders above [`Function::max_derivative_order`] give NaN where OpenSim throws (SimmSpline
+    /// above 2, StepFunction above 3) and 0 where the derivative vanishes.
+    #[inline]
+    pub fn derivative(&self, x: &[f64], orders: &[usize]) -> f64 {
+        match self {
+            Function::Constant(v) => {
+                if orders.is_empty() {
+                    *v
+                } else {
+                    0.0
+                }
+            }
+            Function::Multiplier { function, scale } => function.derivative(x, orders) * *scale,
+            Function::Linear { slope, .. } if orders.len() == 1 => {
+                // Simbody returns coefficient[derivComponents[0]]: the slope for argument 0
+                if orders[0] == 0 {
+                    *slope
+                } else {
+                    0.0
+                }
+            }
+            _ => match x.first() {
+                Some(&t) => self.derivative_at(orders.len(), t),
+                None => f64::NAN,
+            },
+        }
+    }
+
+    /// Number of arguments OpenSim reports (`getArgumentSize`): 0 for `Constant`, the wrapped
+    /// function's for `Multiplier`, 1 otherwise.
+    pub fn arg_count(&self) -> usize {
+        match self {
+            Function::Constant(_) => 0,
+            Function::Multiplier { function, .. } => function.arg_count(),
+            _ => 1,
+        }
+    }
+
+    /// Highest derivative order available (`getMaxDerivativeOrder`); `usize::MAX` where OpenSim
+    /// reports `INT_MAX` (unbounded).
+    pub fn max_derivative_order(&self) -> usize {
+        match self {
+            Function::SimmSpline(_) => 2,
+            Function::Step(_) => 3,
+            Function::Multiplier { function, .. } => function.max_derivative_order(),
+            _ => usize::MAX,
+        }
+    }
+
+    /// Value of a function of one argument: `f(t)`.
+    #[inline]
+    pub fn value1(&self, t: f64) -> f64 {
+        self.value(&[t])
+    }
+
+    /// First derivative of a function of one argument: `df/dt`.
+    #[inline]
+    pub fn d1(&self, t: f64) -> f64 {
+        self.derivative(&[t], &[0])
+    }
+
+    /// Second derivative of a function of one argument: `d²f/dt²`.
+    #[inline]
+    pub fn d2(&self, t: f64) -> f64 {
+        self.derivative(&[t], &[0, 0])
+    }
+
+    /// Value of a one-argument type at `t` (Constant and Multiplier are handled by the caller).
+    #[inline]
+    fn value_at(&self, t: f64) -> f64 {
+        match self {
+            Function::Constant(v) => *v,
+            Function::Linear { slope, intercept } => {
+                // Simbody accumulates from zero: (0 + x·slope) + intercept
+                let mut v = 0.0;
+                v += t * slope;
+                v + intercept
+            }
+            Function::Polynomial(c) => polynomial::value(c, t),
+            Function::Multiplier { function, scale } => function.value1(t) * *scale,
+            Function::PiecewiseLinear(k) => piecewise_linear::value(k, t),
+            Function::PiecewiseConstant(k) => piecewise_constant::value(k, t),
+            Function::SimmSpline(s) => s.value(t),
+            Function::GcvSpline(g) => g.value(t),
+            Function::Sine(s) => s.value(t),
+            Function::Step(s) => s.value(t),
+        }
+    }
+
+    /// Derivative of order `order` (0 = value) of a one-argument type at `t`.
+    #[inline]
+    fn derivative_at(&self, order: usize, t: f64) -> f64 {
+        if order == 0 {
+            return self.value_at(t);
+        }
+        match self {
+            Function::Constant(_) => 0.0,
+            Function::Linear { slope, .. } => {
+                if order == 1 {
+                    *slope
+                } else {
+                    0.0
+                }
+            }
+            Function::Polynomial(c) => polynomial::derivative(c, order, t),
+            Function::Multiplier { function, scale } => function.derivative_at(order, t) * *scale,
+            Function::PiecewiseLinear(k) => piecewise_linear::derivative(k, order, t),
+            Function::PiecewiseConstant(_) => 0.0,
+            Function::SimmSpline(s) => s.derivative(order, t),
+            Function::GcvSpline(g) => g.derivative(order, t),
+            Function::Sine(s) => s.derivative(order, t),
+            Function::Step(s) => s.derivative(order, t),
+        }
+    }
 }
