@@ -54,4 +54,12 @@ pub enum WrapOutcome {
     Mandatory(WrapResult),
 }
 
+pub mod cylinder;
 pub mod ellipsoid;
+pub mod lm_root_1d;
+pub mod math;
+pub mod object;
+pub mod sphere;
+pub mod torus;
+
+pub use object::{WrapAction, WrapObject, WrapSurface};
