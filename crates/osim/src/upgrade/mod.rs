@@ -89,8 +89,10 @@ impl Cx {
 /// Rewrites `model` (the `<Model>` element of a document whose `OpenSimDocument Version` is
 /// `version`; 10500 when there is no `OpenSimDocument` root) in place into the layout of a
 /// Version 40600 document (which is the 40000 layout plus `GeometryPath name="path"` and
-/// controllers' `socket_actuators`). Does nothing for `version >= 40600`; it is safe (and
-/// intended) to call it for every document below 40600, 4.x included.
+/// controllers' `socket_actuators`), and applies the document's `<defaults>` block (which
+/// OpenSim honours at every version, 4.6 included, and writes back when it prints a model that
+/// was read with one). For `version >= 40600` only the `<defaults>` step runs; call it for
+/// every document.
 ///
 /// Returns warnings (things OpenSim also does silently or with a log line, such as renaming a
 /// component whose name contains whitespace, or ignoring an unusable `<defaults>` entry).
@@ -100,9 +102,6 @@ impl Cx {
 /// not exist; offsets or inertias that are not numbers; a `PrescribedController` naming an
 /// actuator that does not exist.
 pub fn upgrade_model(model: &mut Element, version: u32) -> Result<Vec<UpgradeNote>, UpgradeNote> {
-    if version >= LATEST_VERSION {
-        return Ok(Vec::new());
-    }
     if version < OLDEST_SUPPORTED_VERSION {
         return Err(UpgradeNote::at(
             model.pos,
@@ -121,6 +120,15 @@ pub fn upgrade_model(model: &mut Element, version: u32) -> Result<Vec<UpgradeNot
     };
     let defaults = model.take_child("defaults");
     let defaults = defaults.map(|d| defaults::prepare(d, &mut cx));
+    if version >= LATEST_VERSION {
+        // Current layout: only the `<defaults>` block (OpenSim honours it at every version,
+        // and writes one back when a model read with defaults is printed).
+        if let Some(d) = defaults {
+            cx.snapshot = Some(model.clone());
+            defaults::apply(model, d, &mut cx)?;
+        }
+        return Ok(cx.notes);
+    }
     rename_types(model);
     model::restructure(model, &mut cx)?;
     objects::upgrade_model_tree(model, &mut cx)?;
