@@ -50,6 +50,9 @@
 //! * The 4×4 inverse is plain LU with partial pivoting, not LAPACK's `getrf`/`getri`, so it
 //!   can differ from OpenSim's in the last bits.
 
+// Index loops mirror the componentwise equations (and OpenSim's evaluation order).
+#![allow(clippy::needless_range_loop)]
+
 use nalgebra::Vector3;
 
 use super::{Quadrant, WrapMethod, WrapOutcome, WrapResult};
@@ -237,7 +240,7 @@ fn wrap(
     }
     let l1 = (-bb + disc.sqrt()) / (2.0 * aa);
     let l2 = (-bb - disc.sqrt()) / (2.0 * aa);
-    if !(0.0 < l1 && l1 < 1.0) || !(0.0 < l2 && l2 < 1.0) {
+    if !(0.0 < l1 && l1 < 1.0 && 0.0 < l2 && l2 < 1.0) {
         return WrapOutcome::NoWrap;
     }
     // Crossings: x1 nearer p1, x2 nearer p2.
