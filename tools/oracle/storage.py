@@ -30,9 +30,9 @@ MODELS = os.environ.get("HANDSIM_SHARED_MODELS", os.path.join(REPO, "..", "share
 
 
 def finite_or_str(x):
-    """JSON has no NaN/inf: record non-finite values as the strings "NaN", "inf", "-inf"."""
+    """JSON has no NaN/inf: record non-finite values as the strings "NaN", "Infinity", "-Infinity" (team convention)."""
     if isinstance(x, float) and not math.isfinite(x):
-        return "NaN" if math.isnan(x) else ("inf" if x > 0 else "-inf")
+        return "NaN" if math.isnan(x) else ("Infinity" if x > 0 else "-Infinity")
     if isinstance(x, list):
         return [finite_or_str(v) for v in x]
     if isinstance(x, dict):

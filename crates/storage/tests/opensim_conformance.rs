@@ -31,13 +31,13 @@ fn load_json(name: &str) -> Value {
     serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
-/// JSON number, or one of the strings "NaN", "inf", "-inf" the oracle uses for non-finite values.
+/// JSON number, or one of the strings "NaN", "Infinity", "-Infinity" the oracle uses for non-finite values.
 fn num(v: &Value) -> f64 {
     match v {
         Value::Number(n) => n.as_f64().expect("f64"),
         Value::String(s) if s == "NaN" => f64::NAN,
-        Value::String(s) if s == "inf" => f64::INFINITY,
-        Value::String(s) if s == "-inf" => f64::NEG_INFINITY,
+        Value::String(s) if s == "Infinity" => f64::INFINITY,
+        Value::String(s) if s == "-Infinity" => f64::NEG_INFINITY,
         other => panic!("not a number: {other}"),
     }
 }
