@@ -1,16 +1,476 @@
 #include "shim.h"
 
+#include <array>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "SimTKcommon.h"
+#include "Simbody.h"
+#include "simbody/internal/AssemblyCondition_QValue.h"
+
+// The cxx-generated declarations of the Rust side (FunctionTable, table_value, ...).
+#include "handsim/src/simbody/bridge.rs.h"
 
 namespace handsim {
+
+using SimTK::MobilizedBody;
+using SimTK::MobilizedBodyIndex;
+using SimTK::MobilizerQIndex;
+using SimTK::Real;
+using SimTK::Transform;
+using SimTK::Vec3;
+
+// ---- the two opaque classes -------------------------------------------------------------------
+
+struct SimbodySystem::Impl {
+    explicit Impl(const FunctionTable& t) : matter(system), forces(system), table(&t) {}
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter;
+    SimTK::GeneralForceSubsystem forces;
+    const FunctionTable* table;
+    std::vector<SimTK::ConstraintIndex> constraints;
+    SimTK::State default_state;
+    bool finalized = false;
+};
+SimbodySystem::SimbodySystem(std::unique_ptr<Impl> i) : impl(std::move(i)) {}
+SimbodySystem::~SimbodySystem() = default;
+
+struct SimbodyState::Impl {
+    explicit Impl(const SimTK::State& s) : state(s) {}
+    SimTK::State state;
+};
+SimbodyState::SimbodyState(std::unique_ptr<Impl> i) : impl(std::move(i)) {}
+SimbodyState::~SimbodyState() = default;
+
+namespace {
+
+// ---- helpers: flat arrays <-> Simbody types ---------------------------------------------------
+
+void need(bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("handsim shim: ") + what);
+}
+
+void need_len(std::size_t got, std::size_t want, const char* what) {
+    if (got != want)
+        throw std::invalid_argument(std::string("handsim shim: ") + what + " has " +
+                                    std::to_string(got) + " numbers, expected " +
+                                    std::to_string(want));
+}
+
+Vec3 vec3(rust::Slice<const double> a, const char* what) {
+    need_len(a.size(), 3, what);
+    return Vec3(a[0], a[1], a[2]);
+}
+
+// 12 numbers (row-major rotation, then translation) -> Transform. The rotation is taken as
+// given (Rust passes orthonormal matrices); Simbody's Rotation(Mat33) would re-orthogonalize.
+Transform transform(rust::Slice<const double> a, const char* what) {
+    need_len(a.size(), 12, what);
+    SimTK::Mat33 m(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8]);
+    SimTK::Rotation r;
+    r.setRotationFromMat33TrustMe(m);
+    return Transform(r, Vec3(a[9], a[10], a[11]));
+}
+
+void put_transform(const Transform& x, double* out) {
+    const SimTK::Rotation& r = x.R();
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) out[3 * i + j] = r[i][j];
+    for (int i = 0; i < 3; ++i) out[9 + i] = x.p()[i];
+}
+
+const SimbodySystem::Impl& finalized(const SimbodySystem& sys) {
+    need(sys.impl->finalized, "the system is not finalized");
+    return *sys.impl;
+}
+
+const SimTK::State& at_stage(const SimTK::State& s, SimTK::Stage g, const char* what) {
+    if (s.getSystemStage() < g)
+        throw std::invalid_argument(std::string("handsim shim: ") + what +
+                                    " needs a state realized to Stage::" + g.getName() +
+                                    " but it is at Stage::" + s.getSystemStage().getName());
+    return s;
+}
+
+MobilizedBodyIndex mobod_index(const SimbodySystem& sys, std::size_t b) {
+    need(b < static_cast<std::size_t>(sys.impl->matter.getNumBodies()),
+         "mobilized body index out of range");
+    return MobilizedBodyIndex(static_cast<int>(b));
+}
+
+SimTK::ConstraintIndex constraint_index(const SimbodySystem& sys, std::size_t c) {
+    need(c < sys.impl->constraints.size(), "constraint index out of range");
+    return sys.impl->constraints[c];
+}
+
+// ---- a SimTK::Function whose value and derivatives are computed in Rust -------------------------
+
+// Holds only a pointer to the Rust-owned table and an index into it: no mutable data, so it is
+// safe to evaluate from several threads at once (the Rust functions are Sync).
+class RustFunction : public SimTK::Function {
+public:
+    RustFunction(const FunctionTable* table, std::size_t index, int nargs)
+        : table_(table), index_(index), nargs_(nargs) {}
+
+    Real calcValue(const SimTK::Vector& x) const override {
+        Args a(x);
+        return table_value(*table_, index_, a.slice());
+    }
+
+    Real calcDerivative(const SimTK::Array_<int>& components,
+                        const SimTK::Vector& x) const override {
+        Args a(x);
+        std::array<std::int32_t, 8> c{};
+        const std::size_t n = components.size();
+        if (n > c.size()) return SimTK::NaN;
+        for (std::size_t i = 0; i < n; ++i) c[i] = components[i];
+        return table_derivative(*table_, index_, rust::Slice<const std::int32_t>(c.data(), n),
+                                a.slice());
+    }
+    using SimTK::Function::calcDerivative;
+
+    int getArgumentSize() const override { return nargs_; }
+    int getMaxDerivativeOrder() const override {
+        return static_cast<int>(table_max_derivative_order(*table_, index_));
+    }
+    RustFunction* clone() const override { return new RustFunction(*this); }
+
+private:
+    // The argument vector copied into contiguous storage (a Simbody Vector may be strided);
+    // no allocation for up to 16 arguments.
+    struct Args {
+        explicit Args(const SimTK::Vector& x) : n(x.size()) {
+            double* dst = buf.data();
+            if (n > static_cast<int>(buf.size())) {
+                heap.resize(n);
+                dst = heap.data();
+            }
+            for (int i = 0; i < n; ++i) dst[i] = x[i];
+            ptr = dst;
+        }
+        rust::Slice<const double> slice() const {
+            return rust::Slice<const double>(ptr, static_cast<std::size_t>(n));
+        }
+        int n;
+        std::array<double, 16> buf{};
+        std::vector<double> heap;
+        const double* ptr;
+    };
+
+    const FunctionTable* table_;
+    std::size_t index_;
+    int nargs_;
+};
+
+}  // namespace
 
 rust::String simbody_version() {
     int major = 0, minor = 0, build = 0;
     SimTK_version_SimTKcommon(&major, &minor, &build);
     return rust::String(std::to_string(major) + "." + std::to_string(minor) + "." +
                         std::to_string(build));
+}
+
+void body_xyz_rotation(rust::Slice<const double> angles, rust::Slice<double> out) {
+    need_len(angles.size(), 3, "angles");
+    need_len(out.size(), 9, "rotation buffer");
+    const SimTK::Rotation r(SimTK::BodyRotationSequence, angles[0], SimTK::XAxis, angles[1],
+                            SimTK::YAxis, angles[2], SimTK::ZAxis);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) out[3 * i + j] = r[i][j];
+}
+
+// ---- building ---------------------------------------------------------------------------------
+
+std::unique_ptr<SimbodySystem> new_system(rust::Slice<const double> gravity,
+                                          const FunctionTable& table) {
+    auto sys = std::make_unique<SimbodySystem>(std::make_unique<SimbodySystem::Impl>(table));
+    SimTK::Force::Gravity(sys->impl->forces, sys->impl->matter, vec3(gravity, "gravity"));
+    return sys;
+}
+
+std::size_t system_add_body(SimbodySystem& sys, std::size_t parent, std::uint8_t kind,
+                            bool reversed, double mass, rust::Slice<const double> com,
+                            rust::Slice<const double> inertia_origin,
+                            rust::Slice<const double> x_pf, rust::Slice<const double> x_bm,
+                            std::int32_t nmobilities, rust::Slice<const double> axes,
+                            rust::Slice<const std::size_t> functions,
+                            rust::Slice<const std::uint32_t> coord_counts,
+                            rust::Slice<const std::int32_t> coord_indices) {
+    need(!sys.impl->finalized, "cannot add a body to a finalized system");
+    need_len(inertia_origin.size(), 6, "inertia");
+    const auto& in = inertia_origin;
+    SimTK::Body::Rigid body(SimTK::MassProperties(
+        mass, vec3(com, "mass center"), SimTK::Inertia(in[0], in[1], in[2], in[3], in[4], in[5])));
+    MobilizedBody& p = sys.impl->matter.updMobilizedBody(mobod_index(sys, parent));
+    const Transform X_PF = transform(x_pf, "X_PF");
+    const Transform X_BM = transform(x_bm, "X_BM");
+    const MobilizedBody::Direction dir = reversed ? MobilizedBody::Reverse : MobilizedBody::Forward;
+    switch (kind) {
+        case 0: return MobilizedBody::Weld(p, X_PF, body, X_BM).getMobilizedBodyIndex();
+        case 1: return MobilizedBody::Pin(p, X_PF, body, X_BM, dir).getMobilizedBodyIndex();
+        case 2: return MobilizedBody::Slider(p, X_PF, body, X_BM, dir).getMobilizedBodyIndex();
+        case 3: return MobilizedBody::Universal(p, X_PF, body, X_BM, dir).getMobilizedBodyIndex();
+        case 4: return MobilizedBody::Ball(p, X_PF, body, X_BM, dir).getMobilizedBodyIndex();
+        case 5: return MobilizedBody::Free(p, X_PF, body, X_BM, dir).getMobilizedBodyIndex();
+        case 6: break;
+        default: need(false, "unknown mobilizer kind");
+    }
+    // FunctionBased: six axis functions, each reading a subset of the mobilities.
+    need_len(axes.size(), 18, "FunctionBased axes");
+    need_len(functions.size(), 6, "FunctionBased functions");
+    need_len(coord_counts.size(), 6, "FunctionBased coordinate counts");
+    std::vector<const SimTK::Function*> fs;
+    std::vector<std::vector<int>> coords(6);
+    std::vector<Vec3> ax;
+    std::size_t k = 0;
+    for (int i = 0; i < 6; ++i) {
+        for (std::uint32_t j = 0; j < coord_counts[i]; ++j) {
+            need(k < coord_indices.size(), "FunctionBased coordinate indices too short");
+            need(coord_indices[k] >= 0 && coord_indices[k] < nmobilities,
+                 "FunctionBased coordinate index out of range");
+            coords[i].push_back(coord_indices[k++]);
+        }
+        ax.emplace_back(axes[3 * i], axes[3 * i + 1], axes[3 * i + 2]);
+    }
+    need(k == coord_indices.size(), "FunctionBased coordinate indices too long");
+    for (int i = 0; i < 6; ++i)
+        fs.push_back(new RustFunction(sys.impl->table, functions[i], static_cast<int>(coords[i].size())));
+    // FunctionBased adopts (and later deletes) the Function objects.
+    return MobilizedBody::FunctionBased(p, X_PF, body, X_BM, nmobilities, fs, coords, ax, dir)
+        .getMobilizedBodyIndex();
+}
+
+static std::size_t add_constraint(SimbodySystem& sys, SimTK::Constraint& c, bool enabled) {
+    if (!enabled) c.setDisabledByDefault(true);
+    sys.impl->constraints.push_back(c.getConstraintIndex());
+    return sys.impl->constraints.size() - 1;
+}
+
+std::size_t system_add_coupler(SimbodySystem& sys, rust::Slice<const std::size_t> bodies,
+                               rust::Slice<const std::int32_t> qs, std::size_t function,
+                               bool enabled) {
+    need(!sys.impl->finalized, "cannot add a constraint to a finalized system");
+    need_len(qs.size(), bodies.size(), "coupler coordinate list");
+    SimTK::Array_<MobilizedBodyIndex> b;
+    SimTK::Array_<MobilizerQIndex> q;
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+        b.push_back(mobod_index(sys, bodies[i]));
+        q.push_back(MobilizerQIndex(qs[i]));
+    }
+    // The coupler adopts the function.
+    SimTK::Constraint::CoordinateCoupler c(
+        sys.impl->matter, new RustFunction(sys.impl->table, function, static_cast<int>(bodies.size())), b, q);
+    return add_constraint(sys, c, enabled);
+}
+
+std::size_t system_add_weld(SimbodySystem& sys, std::size_t body1,
+                            rust::Slice<const double> x_b1f1, std::size_t body2,
+                            rust::Slice<const double> x_b2f2, bool enabled) {
+    need(!sys.impl->finalized, "cannot add a constraint to a finalized system");
+    SimTK::Constraint::Weld c(sys.impl->matter.updMobilizedBody(mobod_index(sys, body1)),
+                              transform(x_b1f1, "weld frame 1"),
+                              sys.impl->matter.updMobilizedBody(mobod_index(sys, body2)),
+                              transform(x_b2f2, "weld frame 2"));
+    return add_constraint(sys, c, enabled);
+}
+
+std::size_t system_add_ball(SimbodySystem& sys, std::size_t body1, rust::Slice<const double> p1,
+                            std::size_t body2, rust::Slice<const double> p2, bool enabled) {
+    need(!sys.impl->finalized, "cannot add a constraint to a finalized system");
+    SimTK::Constraint::Ball c(sys.impl->matter.updMobilizedBody(mobod_index(sys, body1)),
+                              vec3(p1, "ball point 1"),
+                              sys.impl->matter.updMobilizedBody(mobod_index(sys, body2)),
+                              vec3(p2, "ball point 2"));
+    return add_constraint(sys, c, enabled);
+}
+
+std::size_t system_add_prescribed(SimbodySystem& sys, std::size_t body, std::int32_t q,
+                                  std::size_t function, bool enabled) {
+    need(!sys.impl->finalized, "cannot add a constraint to a finalized system");
+    // PrescribedMotion adopts the function (of one argument, time).
+    SimTK::Constraint::PrescribedMotion c(sys.impl->matter, new RustFunction(sys.impl->table, function, 1),
+                                          mobod_index(sys, body), MobilizerQIndex(q));
+    return add_constraint(sys, c, enabled);
+}
+
+void system_finalize(SimbodySystem& sys) {
+    need(!sys.impl->finalized, "the system is already finalized");
+    sys.impl->system.realizeTopology();
+    SimTK::State s = sys.impl->system.getDefaultState();
+    // As OpenSim's Model::initializeState: Ball and Free use body-fixed XYZ Euler angles.
+    sys.impl->matter.setUseEulerAngles(s, true);
+    sys.impl->system.realizeModel(s);
+    sys.impl->default_state = s;
+    sys.impl->finalized = true;
+}
+
+// ---- queries ----------------------------------------------------------------------------------
+
+std::size_t system_num_bodies(const SimbodySystem& sys) { return sys.impl->matter.getNumBodies(); }
+std::size_t system_num_constraints(const SimbodySystem& sys) { return sys.impl->constraints.size(); }
+std::size_t system_nq(const SimbodySystem& sys) { return finalized(sys).default_state.getNQ(); }
+std::size_t system_nu(const SimbodySystem& sys) { return finalized(sys).default_state.getNU(); }
+
+void system_q_u_ranges(const SimbodySystem& sys, rust::Slice<std::size_t> out) {
+    const int nb = finalized(sys).matter.getNumBodies();
+    need_len(out.size(), 4 * static_cast<std::size_t>(nb), "q/u range buffer");
+    const SimTK::State& s = sys.impl->default_state;
+    for (int b = 0; b < nb; ++b) {
+        const MobilizedBody& m = sys.impl->matter.getMobilizedBody(MobilizedBodyIndex(b));
+        out[4 * b + 0] = m.getFirstQIndex(s);
+        out[4 * b + 1] = m.getNumQ(s);
+        out[4 * b + 2] = m.getFirstUIndex(s);
+        out[4 * b + 3] = m.getNumU(s);
+    }
+}
+
+// ---- states -----------------------------------------------------------------------------------
+
+std::unique_ptr<SimbodyState> new_state(const SimbodySystem& sys) {
+    return std::make_unique<SimbodyState>(
+        std::make_unique<SimbodyState::Impl>(finalized(sys).default_state));
+}
+std::unique_ptr<SimbodyState> clone_state(const SimbodyState& st) {
+    return std::make_unique<SimbodyState>(std::make_unique<SimbodyState::Impl>(st.impl->state));
+}
+
+void state_get_q(const SimbodyState& st, rust::Slice<double> out) {
+    const SimTK::Vector& q = st.impl->state.getQ();
+    need_len(out.size(), q.size(), "q buffer");
+    for (int i = 0; i < q.size(); ++i) out[i] = q[i];
+}
+void state_set_q(SimbodyState& st, rust::Slice<const double> q) {
+    need_len(q.size(), st.impl->state.getNQ(), "q");
+    SimTK::Vector& d = st.impl->state.updQ();
+    for (int i = 0; i < d.size(); ++i) d[i] = q[i];
+}
+void state_get_u(const SimbodyState& st, rust::Slice<double> out) {
+    const SimTK::Vector& u = st.impl->state.getU();
+    need_len(out.size(), u.size(), "u buffer");
+    for (int i = 0; i < u.size(); ++i) out[i] = u[i];
+}
+void state_set_u(SimbodyState& st, rust::Slice<const double> u) {
+    need_len(u.size(), st.impl->state.getNU(), "u");
+    SimTK::Vector& d = st.impl->state.updU();
+    for (int i = 0; i < d.size(); ++i) d[i] = u[i];
+}
+double state_get_time(const SimbodyState& st) { return st.impl->state.getTime(); }
+void state_set_time(SimbodyState& st, double t) { st.impl->state.setTime(t); }
+std::size_t state_nq_err(const SimbodyState& st) { return st.impl->state.getNQErr(); }
+void state_get_q_err(const SimbodyState& st, rust::Slice<double> out) {
+    const SimTK::Vector& e = st.impl->state.getQErr();
+    need_len(out.size(), e.size(), "qerr buffer");
+    for (int i = 0; i < e.size(); ++i) out[i] = e[i];
+}
+
+void realize(const SimbodySystem& sys, SimbodyState& st, std::int32_t stage) {
+    need(stage >= SimTK::Stage::Model && stage <= SimTK::Stage::Report, "invalid stage");
+    finalized(sys).system.realize(st.impl->state, SimTK::Stage(stage));
+}
+
+void set_constraint_enabled(const SimbodySystem& sys, SimbodyState& st, std::size_t constraint,
+                            bool enabled) {
+    const SimTK::Constraint& c =
+        finalized(sys).matter.getConstraint(constraint_index(sys, constraint));
+    if (enabled)
+        c.enable(st.impl->state);
+    else
+        c.disable(st.impl->state);
+}
+bool is_constraint_enabled(const SimbodySystem& sys, const SimbodyState& st,
+                           std::size_t constraint) {
+    return !finalized(sys).matter.getConstraint(constraint_index(sys, constraint))
+                .isDisabled(st.impl->state);
+}
+
+void body_transforms(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out) {
+    const int nb = finalized(sys).matter.getNumBodies();
+    need_len(out.size(), 12 * static_cast<std::size_t>(nb - 1), "transform buffer");
+    at_stage(st.impl->state, SimTK::Stage::Position, "body_transforms");
+    for (int b = 1; b < nb; ++b)
+        put_transform(sys.impl->matter.getMobilizedBody(MobilizedBodyIndex(b)).getBodyTransform(st.impl->state),
+                      &out[12 * (b - 1)]);
+}
+
+void body_velocities(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out) {
+    const int nb = finalized(sys).matter.getNumBodies();
+    need_len(out.size(), 6 * static_cast<std::size_t>(nb - 1), "velocity buffer");
+    at_stage(st.impl->state, SimTK::Stage::Velocity, "body_velocities");
+    for (int b = 1; b < nb; ++b) {
+        const SimTK::SpatialVec& v =
+            sys.impl->matter.getMobilizedBody(MobilizedBodyIndex(b)).getBodyVelocity(st.impl->state);
+        for (int i = 0; i < 3; ++i) {
+            out[6 * (b - 1) + i] = v[0][i];
+            out[6 * (b - 1) + 3 + i] = v[1][i];
+        }
+    }
+}
+
+void project_q(const SimbodySystem& sys, SimbodyState& st, double accuracy) {
+    finalized(sys).system.projectQ(st.impl->state, accuracy);
+}
+void project_u(const SimbodySystem& sys, SimbodyState& st, double accuracy) {
+    finalized(sys).system.projectU(st.impl->state, accuracy);
+}
+
+double assemble(const SimbodySystem& sys, SimbodyState& st, double accuracy,
+                rust::Slice<const std::size_t> goal_bodies, rust::Slice<const std::int32_t> goal_qs,
+                rust::Slice<const double> goal_values, rust::Slice<const double> goal_weights,
+                rust::Slice<const std::size_t> lock_bodies, rust::Slice<const std::int32_t> lock_qs,
+                rust::Slice<const std::size_t> restrict_bodies,
+                rust::Slice<const std::int32_t> restrict_qs, rust::Slice<const double> restrict_lo,
+                rust::Slice<const double> restrict_hi,
+                rust::Slice<const std::size_t> disabled_constraints) {
+    finalized(sys);
+    need_len(goal_qs.size(), goal_bodies.size(), "goal q list");
+    need_len(goal_values.size(), goal_bodies.size(), "goal values");
+    need_len(goal_weights.size(), goal_bodies.size(), "goal weights");
+    need_len(lock_qs.size(), lock_bodies.size(), "lock q list");
+    need_len(restrict_qs.size(), restrict_bodies.size(), "restrict q list");
+    need_len(restrict_lo.size(), restrict_bodies.size(), "restrict lower bounds");
+    need_len(restrict_hi.size(), restrict_bodies.size(), "restrict upper bounds");
+    // Working copy: constraints disabled here stay enabled in the caller's state.
+    SimTK::State s = st.impl->state;
+    for (std::size_t c : disabled_constraints)
+        sys.impl->matter.getConstraint(constraint_index(sys, c)).disable(s);
+    sys.impl->system.realize(s, SimTK::Stage::Position);
+
+    SimTK::Assembler a(sys.impl->system);
+    a.setAccuracy(accuracy);
+    a.setSystemConstraintsWeight(SimTK::Infinity);
+    for (std::size_t i = 0; i < restrict_bodies.size(); ++i)
+        a.restrictQ(mobod_index(sys, restrict_bodies[i]), MobilizerQIndex(restrict_qs[i]),
+                    restrict_lo[i], restrict_hi[i]);
+    for (std::size_t i = 0; i < lock_bodies.size(); ++i)
+        a.lockQ(mobod_index(sys, lock_bodies[i]), MobilizerQIndex(lock_qs[i]));
+    for (std::size_t i = 0; i < goal_bodies.size(); ++i)
+        a.adoptAssemblyGoal(new SimTK::QValue(mobod_index(sys, goal_bodies[i]),
+                                              MobilizerQIndex(goal_qs[i]), goal_values[i]),
+                            goal_weights[i]);
+    a.initialize(s);
+    const double goal = a.assemble();
+    a.updateFromInternalState(s);
+    st.impl->state.updQ() = s.getQ();
+    st.impl->state.updU() = s.getU();
+    return goal;
+}
+
+void jacobian_transpose(const SimbodySystem& sys, const SimbodyState& st,
+                        rust::Slice<const double> body_forces, rust::Slice<double> out) {
+    const int nb = finalized(sys).matter.getNumBodies();
+    need_len(body_forces.size(), 6 * static_cast<std::size_t>(nb - 1), "body force array");
+    need_len(out.size(), st.impl->state.getNU(), "generalized force buffer");
+    at_stage(st.impl->state, SimTK::Stage::Position, "jacobian_transpose");
+    SimTK::Vector_<SimTK::SpatialVec> F(nb, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+    for (int b = 1; b < nb; ++b) {
+        const double* f = &body_forces[6 * (b - 1)];
+        F[b] = SimTK::SpatialVec(Vec3(f[0], f[1], f[2]), Vec3(f[3], f[4], f[5]));
+    }
+    SimTK::Vector g;
+    sys.impl->matter.multiplyBySystemJacobianTranspose(st.impl->state, F, g);
+    for (int i = 0; i < g.size(); ++i) out[i] = g[i];
 }
 
 }  // namespace handsim

@@ -1,10 +1,150 @@
-// Thin adapter between handsim (Rust) and Simbody. No model semantics here: see design.md.
+// Thin adapter between handsim (Rust) and Simbody. No model semantics here: see design.md,
+// "The C++ shim contract". Rust hands over flat arrays of numbers and indices; this file turns
+// them into Simbody objects, realizes the system and hands back flat arrays.
+//
+// Flat layouts used throughout (all SI, radians):
+//   transform (12 doubles): rotation matrix row-major R[0][0], R[0][1], ..., R[2][2], then the
+//                           origin p[0..3]; X maps frame-B coordinates to frame-A: x_A = R x_B + p.
+//   spatial vector (6):     angular part first (ω or torque), then linear part (v or force).
+//   inertia (6):            Ixx, Iyy, Izz, Ixy, Ixz, Iyz about the body origin, body axes.
+// Mobilized-body indices are Simbody's: 0 = Ground, bodies 1.. in the order they were added.
+// Every function that can reach Simbody code that throws is declared `-> Result` in the bridge,
+// so cxx turns a C++ exception into a Rust `Err` carrying `what()`.
 #pragma once
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+
 #include "rust/cxx.h"
 
 namespace handsim {
 
+// Rust-owned table of functions (opaque to C++); defined by the bridge.
+struct FunctionTable;
+
+// One multibody system: matter + forces + gravity. Mutable while being built; after
+// `system_finalize` it is only ever used through const references (all per-use data lives in
+// `SimbodyState`). Pimpl, so that this header (compiled into the cxx glue) needs no Simbody.
+class SimbodySystem {
+public:
+    struct Impl;
+    explicit SimbodySystem(std::unique_ptr<Impl> impl);
+    ~SimbodySystem();
+    std::unique_ptr<Impl> impl;
+};
+
+// A Simbody State for one SimbodySystem.
+class SimbodyState {
+public:
+    struct Impl;
+    explicit SimbodyState(std::unique_ptr<Impl> impl);
+    ~SimbodyState();
+    std::unique_ptr<Impl> impl;
+};
+
 // Simbody's version as "major.minor.patch", read from the linked library.
 rust::String simbody_version();
+
+// Rotation matrix (9, row-major) of body-fixed X-Y-Z rotations by angles (3, rad), computed by
+// Simbody exactly as OpenSim builds frame orientations.
+void body_xyz_rotation(rust::Slice<const double> angles, rust::Slice<double> out);
+
+// ---- building ---------------------------------------------------------------------------------
+
+// A new, empty system with uniform gravity `gravity` (3, m/s²) whose callback functions live in
+// `table` (which must outlive the system).
+std::unique_ptr<SimbodySystem> new_system(rust::Slice<const double> gravity,
+                                          const FunctionTable& table);
+
+// Adds a mobilized body; returns its mobilized-body index. `kind`: 0 Weld, 1 Pin, 2 Slider,
+// 3 Universal, 4 Ball, 5 Free, 6 FunctionBased. For FunctionBased: `nmobilities`, `axes` (18:
+// six axes, 3 rotations then 3 translations), `functions` (6 table indices), `coord_counts`
+// (6: how many mobilities each axis function reads) and `coord_indices` (their concatenation).
+std::size_t system_add_body(SimbodySystem& sys, std::size_t parent, std::uint8_t kind,
+                            bool reversed, double mass, rust::Slice<const double> com,
+                            rust::Slice<const double> inertia_origin,
+                            rust::Slice<const double> x_pf, rust::Slice<const double> x_bm,
+                            std::int32_t nmobilities, rust::Slice<const double> axes,
+                            rust::Slice<const std::size_t> functions,
+                            rust::Slice<const std::uint32_t> coord_counts,
+                            rust::Slice<const std::int32_t> coord_indices);
+
+// Constraint::CoordinateCoupler over the coordinates (bodies[k], qs[k]); the residual function
+// is table entry `function` of bodies.size() arguments. Returns the constraint's index.
+std::size_t system_add_coupler(SimbodySystem& sys, rust::Slice<const std::size_t> bodies,
+                               rust::Slice<const std::int32_t> qs, std::size_t function,
+                               bool enabled);
+
+// Constraint::Weld between frame F1 on body1 (x_b1f1) and F2 on body2 (x_b2f2).
+std::size_t system_add_weld(SimbodySystem& sys, std::size_t body1,
+                            rust::Slice<const double> x_b1f1, std::size_t body2,
+                            rust::Slice<const double> x_b2f2, bool enabled);
+
+// Constraint::Ball joining point p1 (body1 frame) and p2 (body2 frame).
+std::size_t system_add_ball(SimbodySystem& sys, std::size_t body1, rust::Slice<const double> p1,
+                            std::size_t body2, rust::Slice<const double> p2, bool enabled);
+
+// Constraint::PrescribedMotion q(body, q) = f(t), f = table entry `function` (1 argument).
+std::size_t system_add_prescribed(SimbodySystem& sys, std::size_t body, std::int32_t q,
+                                  std::size_t function, bool enabled);
+
+// realizeTopology, then a default state in Euler-angle mode realized to Stage::Model.
+void system_finalize(SimbodySystem& sys);
+
+// ---- queries on a finalized system ------------------------------------------------------------
+
+std::size_t system_num_bodies(const SimbodySystem& sys);  // including Ground
+std::size_t system_num_constraints(const SimbodySystem& sys);
+std::size_t system_nq(const SimbodySystem& sys);
+std::size_t system_nu(const SimbodySystem& sys);
+// Per mobilized body (Ground included, 4 entries each): first q index, nq, first u index, nu.
+void system_q_u_ranges(const SimbodySystem& sys, rust::Slice<std::size_t> out);
+
+// ---- states -----------------------------------------------------------------------------------
+
+std::unique_ptr<SimbodyState> new_state(const SimbodySystem& sys);
+std::unique_ptr<SimbodyState> clone_state(const SimbodyState& st);
+void state_get_q(const SimbodyState& st, rust::Slice<double> out);
+void state_set_q(SimbodyState& st, rust::Slice<const double> q);
+void state_get_u(const SimbodyState& st, rust::Slice<double> out);
+void state_set_u(SimbodyState& st, rust::Slice<const double> u);
+double state_get_time(const SimbodyState& st);
+void state_set_time(SimbodyState& st, double t);
+void state_get_q_err(const SimbodyState& st, rust::Slice<double> out);
+std::size_t state_nq_err(const SimbodyState& st);
+
+// Realize to `stage` (SimTK::Stage level: 2 Model ... 5 Position, 6 Velocity, 7 Dynamics,
+// 8 Acceleration).
+void realize(const SimbodySystem& sys, SimbodyState& st, std::int32_t stage);
+void set_constraint_enabled(const SimbodySystem& sys, SimbodyState& st, std::size_t constraint,
+                            bool enabled);
+bool is_constraint_enabled(const SimbodySystem& sys, const SimbodyState& st,
+                           std::size_t constraint);
+
+// Transforms X_GB of all non-ground bodies (12 each). Needs Stage::Position.
+void body_transforms(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out);
+// Spatial velocities (ω, v of the body origin) in Ground of all non-ground bodies (6 each).
+void body_velocities(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out);
+
+void project_q(const SimbodySystem& sys, SimbodyState& st, double accuracy);
+void project_u(const SimbodySystem& sys, SimbodyState& st, double accuracy);
+
+// SimTK::Assembler with the given accuracy, system constraints hard (weight ∞), QValue goals
+// (goal_bodies[k], goal_qs[k]) → goal_values[k] with goal_weights[k], lockQ on (lock_bodies,
+// lock_qs), restrictQ on (restrict_bodies, restrict_qs) to [lo, hi], and the listed constraints
+// disabled in the assembler's working copy. Updates q (and u) of `st`; returns the final goal.
+double assemble(const SimbodySystem& sys, SimbodyState& st, double accuracy,
+                rust::Slice<const std::size_t> goal_bodies, rust::Slice<const std::int32_t> goal_qs,
+                rust::Slice<const double> goal_values, rust::Slice<const double> goal_weights,
+                rust::Slice<const std::size_t> lock_bodies, rust::Slice<const std::int32_t> lock_qs,
+                rust::Slice<const std::size_t> restrict_bodies,
+                rust::Slice<const std::int32_t> restrict_qs, rust::Slice<const double> restrict_lo,
+                rust::Slice<const double> restrict_hi,
+                rust::Slice<const std::size_t> disabled_constraints);
+
+// f = Jᵀ F: generalized forces (nu) from spatial forces on all non-ground bodies (6 each,
+// torque then force, in Ground, applied at the body origin). Needs Stage::Position.
+void jacobian_transpose(const SimbodySystem& sys, const SimbodyState& st,
+                        rust::Slice<const double> body_forces, rust::Slice<double> out);
 
 }  // namespace handsim

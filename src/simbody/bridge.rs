@@ -1,12 +1,142 @@
 //! The cxx bridge to the C++ shim in `cpp/`. Kept in its own file so ordinary Rust edits do not
-//! rebuild C++.
+//! rebuild C++. Flat layouts are documented in `cpp/shim.h`. Every function that can reach
+//! Simbody code that may throw returns `Result`, so a C++ exception becomes an `Err` carrying its
+//! `what()` text instead of aborting the process.
 
 #[cxx::bridge(namespace = "handsim")]
 pub(crate) mod ffi {
+    extern "Rust" {
+        /// Rust-owned callback functions (see `functions.rs`).
+        type FunctionTable;
+        /// Value of function `index` at `x`; NaN if it panics.
+        fn table_value(t: &FunctionTable, index: usize, x: &[f64]) -> f64;
+        /// Partial derivative of function `index` with respect to the arguments listed in
+        /// `components` (one entry per order); NaN if it panics.
+        fn table_derivative(t: &FunctionTable, index: usize, components: &[i32], x: &[f64]) -> f64;
+        /// Highest derivative order function `index` supports.
+        fn table_max_derivative_order(t: &FunctionTable, index: usize) -> i32;
+    }
+
     unsafe extern "C++" {
         include!("shim.h");
 
-        /// Simbody's version as reported by the linked library.
+        type SimbodySystem;
+        type SimbodyState;
+
         fn simbody_version() -> String;
+        fn body_xyz_rotation(angles: &[f64], out: &mut [f64]) -> Result<()>;
+
+        fn new_system(gravity: &[f64], table: &FunctionTable) -> Result<UniquePtr<SimbodySystem>>;
+        #[allow(clippy::too_many_arguments)]
+        fn system_add_body(
+            sys: Pin<&mut SimbodySystem>,
+            parent: usize,
+            kind: u8,
+            reversed: bool,
+            mass: f64,
+            com: &[f64],
+            inertia_origin: &[f64],
+            x_pf: &[f64],
+            x_bm: &[f64],
+            nmobilities: i32,
+            axes: &[f64],
+            functions: &[usize],
+            coord_counts: &[u32],
+            coord_indices: &[i32],
+        ) -> Result<usize>;
+        fn system_add_coupler(
+            sys: Pin<&mut SimbodySystem>,
+            bodies: &[usize],
+            qs: &[i32],
+            function: usize,
+            enabled: bool,
+        ) -> Result<usize>;
+        fn system_add_weld(
+            sys: Pin<&mut SimbodySystem>,
+            body1: usize,
+            x_b1f1: &[f64],
+            body2: usize,
+            x_b2f2: &[f64],
+            enabled: bool,
+        ) -> Result<usize>;
+        fn system_add_ball(
+            sys: Pin<&mut SimbodySystem>,
+            body1: usize,
+            p1: &[f64],
+            body2: usize,
+            p2: &[f64],
+            enabled: bool,
+        ) -> Result<usize>;
+        fn system_add_prescribed(
+            sys: Pin<&mut SimbodySystem>,
+            body: usize,
+            q: i32,
+            function: usize,
+            enabled: bool,
+        ) -> Result<usize>;
+        fn system_finalize(sys: Pin<&mut SimbodySystem>) -> Result<()>;
+
+        fn system_num_bodies(sys: &SimbodySystem) -> usize;
+        fn system_num_constraints(sys: &SimbodySystem) -> usize;
+        fn system_nq(sys: &SimbodySystem) -> Result<usize>;
+        fn system_nu(sys: &SimbodySystem) -> Result<usize>;
+        fn system_q_u_ranges(sys: &SimbodySystem, out: &mut [usize]) -> Result<()>;
+
+        fn new_state(sys: &SimbodySystem) -> Result<UniquePtr<SimbodyState>>;
+        fn clone_state(st: &SimbodyState) -> UniquePtr<SimbodyState>;
+        fn state_get_q(st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        fn state_set_q(st: Pin<&mut SimbodyState>, q: &[f64]) -> Result<()>;
+        fn state_get_u(st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        fn state_set_u(st: Pin<&mut SimbodyState>, u: &[f64]) -> Result<()>;
+        fn state_get_time(st: &SimbodyState) -> f64;
+        fn state_set_time(st: Pin<&mut SimbodyState>, t: f64);
+        fn state_nq_err(st: &SimbodyState) -> usize;
+        fn state_get_q_err(st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+
+        fn realize(sys: &SimbodySystem, st: Pin<&mut SimbodyState>, stage: i32) -> Result<()>;
+        fn set_constraint_enabled(
+            sys: &SimbodySystem,
+            st: Pin<&mut SimbodyState>,
+            constraint: usize,
+            enabled: bool,
+        ) -> Result<()>;
+        fn is_constraint_enabled(
+            sys: &SimbodySystem,
+            st: &SimbodyState,
+            constraint: usize,
+        ) -> Result<bool>;
+        fn body_transforms(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        fn body_velocities(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        fn project_q(sys: &SimbodySystem, st: Pin<&mut SimbodyState>, accuracy: f64)
+            -> Result<()>;
+        fn project_u(sys: &SimbodySystem, st: Pin<&mut SimbodyState>, accuracy: f64)
+            -> Result<()>;
+        #[allow(clippy::too_many_arguments)]
+        fn assemble(
+            sys: &SimbodySystem,
+            st: Pin<&mut SimbodyState>,
+            accuracy: f64,
+            goal_bodies: &[usize],
+            goal_qs: &[i32],
+            goal_values: &[f64],
+            goal_weights: &[f64],
+            lock_bodies: &[usize],
+            lock_qs: &[i32],
+            restrict_bodies: &[usize],
+            restrict_qs: &[i32],
+            restrict_lo: &[f64],
+            restrict_hi: &[f64],
+            disabled_constraints: &[usize],
+        ) -> Result<f64>;
+        fn jacobian_transpose(
+            sys: &SimbodySystem,
+            st: &SimbodyState,
+            body_forces: &[f64],
+            out: &mut [f64],
+        ) -> Result<()>;
     }
 }
+
+pub(crate) use super::functions::{
+    table_derivative, table_max_derivative_order, table_value, FunctionTable,
+};

@@ -1,0 +1,281 @@
+//! Plain-data description of a multibody system: bodies in tree order with their mobilizers,
+//! constraints, gravity. [`super::System::build`] turns it into a Simbody system.
+
+use super::functions::SharedFunction;
+
+/// A rigid transform X_AB: `x_A = rotation · x_B + translation` (metres).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transform {
+    /// Rotation matrix R_AB, rows first (orthonormal, det +1).
+    pub rotation: [[f64; 3]; 3],
+    /// Origin of B measured from the origin of A, expressed in A (m).
+    pub translation: [f64; 3],
+}
+
+impl Transform {
+    /// The identity transform.
+    pub const IDENTITY: Transform = Transform {
+        rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        translation: [0.0; 3],
+    };
+
+    /// A pure translation by `p` (m).
+    pub fn from_translation(p: [f64; 3]) -> Transform {
+        Transform {
+            translation: p,
+            ..Transform::IDENTITY
+        }
+    }
+
+    /// The 12-number layout the shim uses: rotation row-major, then translation.
+    pub(crate) fn flat(&self) -> [f64; 12] {
+        let r = &self.rotation;
+        let p = &self.translation;
+        [
+            r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2], p[0],
+            p[1], p[2],
+        ]
+    }
+}
+
+/// A body or Ground, as the other end of a joint or constraint.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BodyRef {
+    /// The ground (inertial) frame.
+    Ground,
+    /// The body at this index of [`MultibodyDescription::bodies`].
+    Body(usize),
+}
+
+/// One generalized coordinate: mobility `mobility` (0-based q index within its mobilizer) of
+/// body `body` (index into [`MultibodyDescription::bodies`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CoordinateRef {
+    /// Index of the mobilized body that owns the coordinate.
+    pub body: usize,
+    /// The coordinate's index among that mobilizer's q's.
+    pub mobility: usize,
+}
+
+/// One of the six spatial axes of a [`Mobilizer::FunctionBased`] (OpenSim TransformAxis).
+#[derive(Clone)]
+pub struct SpatialAxis {
+    /// Axis direction (any nonzero length; Simbody normalizes it). Rotation axes are expressed
+    /// in the successively rotated frame, translation axes in F.
+    pub axis: [f64; 3],
+    /// Mobility indices (0-based, within this mobilizer) the function reads, in argument order.
+    pub coordinates: Vec<usize>,
+    /// s = f(q_coordinates): an angle (rad) for axes 0–2, a distance (m) for axes 3–5.
+    pub function: SharedFunction,
+}
+
+impl std::fmt::Debug for SpatialAxis {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("SpatialAxis")
+            .field("axis", &self.axis)
+            .field("coordinates", &self.coordinates)
+            .finish_non_exhaustive()
+    }
+}
+
+/// How a body moves relative to its parent: the relative transform X_FM(q) between the joint
+/// frame F on the parent and M on the child.
+#[derive(Clone, Debug)]
+pub enum Mobilizer {
+    /// No relative motion (0 q).
+    Weld,
+    /// Rotation by q about the common z axis of F and M (1 q, u = q̇).
+    Pin,
+    /// Translation by q along the common x axis (1 q, u = q̇).
+    Slider,
+    /// Body-fixed rotation about x then y (2 q, u = q̇).
+    Universal,
+    /// Body-fixed X-Y-Z Euler angles (3 q); u = angular velocity ω_FM expressed in F.
+    Ball,
+    /// Euler angles as Ball then translation of M's origin in F (6 q); u = (ω_FM in F, v in F).
+    Free,
+    /// Simbody `MobilizedBody::FunctionBased` (OpenSim CustomJoint):
+    /// R_FM = Rot(s₁,a₁)·Rot(s₂,a₂)·Rot(s₃,a₃) (successive body-fixed axes),
+    /// p_FM = s₄a₄ + s₅a₅ + s₆a₆ in F, with s_i = f_i(q subset), u = q̇.
+    FunctionBased {
+        /// Number of generalized coordinates (1–6).
+        nmobilities: usize,
+        /// Axes rotation1..3, translation1..3.
+        axes: Box<[SpatialAxis; 6]>,
+    },
+}
+
+impl Mobilizer {
+    pub(crate) fn kind_code(&self) -> u8 {
+        match self {
+            Mobilizer::Weld => 0,
+            Mobilizer::Pin => 1,
+            Mobilizer::Slider => 2,
+            Mobilizer::Universal => 3,
+            Mobilizer::Ball => 4,
+            Mobilizer::Free => 5,
+            Mobilizer::FunctionBased { .. } => 6,
+        }
+    }
+}
+
+/// A rigid body and the mobilizer joining it to its parent.
+#[derive(Clone, Debug)]
+pub struct BodyDescription {
+    /// Name, used only in error messages.
+    pub name: String,
+    /// Mass (kg), ≥ 0.
+    pub mass: f64,
+    /// Mass centre in body axes (m).
+    pub mass_center: [f64; 3],
+    /// Inertia about the **mass centre**, body axes: Ixx, Iyy, Izz, Ixy, Ixz, Iyz (kg·m²), as
+    /// OpenSim's `inertia` property. Shifted to the body origin before reaching Simbody.
+    pub inertia: [f64; 6],
+    /// The parent; must be Ground or a body with a smaller index (tree order).
+    pub parent: BodyRef,
+    /// X_PF: the joint frame F in the parent body's frame.
+    pub x_pf: Transform,
+    /// X_BM: the joint frame M in this body's frame.
+    pub x_bm: Transform,
+    /// The mobilizer.
+    pub mobilizer: Mobilizer,
+    /// Simbody `Direction::Reverse`: coordinates defined as if parent and child were swapped
+    /// (OpenSim reversed joints).
+    pub reversed: bool,
+}
+
+/// The equations a constraint imposes.
+#[derive(Clone)]
+pub enum ConstraintKind {
+    /// `Constraint::CoordinateCoupler`: residual(q₁ … qₙ) = 0 over the listed coordinates.
+    /// For OpenSim's coupler use a [`super::CouplerResidual`] with the dependent coordinate last.
+    CoordinateCoupler {
+        /// The coordinates, in the residual's argument order.
+        coordinates: Vec<CoordinateRef>,
+        /// The residual function of `coordinates.len()` arguments.
+        residual: SharedFunction,
+    },
+    /// `Constraint::Weld`: frame F1 on body1 coincides with F2 on body2 (6 equations).
+    Weld {
+        /// First body.
+        body1: BodyRef,
+        /// X_B1F1.
+        frame1: Transform,
+        /// Second body.
+        body2: BodyRef,
+        /// X_B2F2.
+        frame2: Transform,
+    },
+    /// `Constraint::Ball` (OpenSim PointConstraint): point1 on body1 coincides with point2 on
+    /// body2 (3 equations; points in their body frames, m).
+    Ball {
+        /// First body.
+        body1: BodyRef,
+        /// Point in body1's frame.
+        point1: [f64; 3],
+        /// Second body.
+        body2: BodyRef,
+        /// Point in body2's frame.
+        point2: [f64; 3],
+    },
+    /// `Constraint::PrescribedMotion`: q = f(t). With a [`super::ConstantFunction`] this is how
+    /// OpenSim locks a coordinate (its lock is PrescribedMotion with a constant function).
+    PrescribedMotion {
+        /// The prescribed coordinate.
+        coordinate: CoordinateRef,
+        /// f(t) of one argument (time, s), with two derivatives.
+        function: SharedFunction,
+    },
+}
+
+impl std::fmt::Debug for ConstraintKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ConstraintKind::CoordinateCoupler { coordinates, .. } => f
+                .debug_struct("CoordinateCoupler")
+                .field("coordinates", coordinates)
+                .finish_non_exhaustive(),
+            ConstraintKind::Weld {
+                body1,
+                frame1,
+                body2,
+                frame2,
+            } => f
+                .debug_struct("Weld")
+                .field("body1", body1)
+                .field("frame1", frame1)
+                .field("body2", body2)
+                .field("frame2", frame2)
+                .finish(),
+            ConstraintKind::Ball {
+                body1,
+                point1,
+                body2,
+                point2,
+            } => f
+                .debug_struct("Ball")
+                .field("body1", body1)
+                .field("point1", point1)
+                .field("body2", body2)
+                .field("point2", point2)
+                .finish(),
+            ConstraintKind::PrescribedMotion { coordinate, .. } => f
+                .debug_struct("PrescribedMotion")
+                .field("coordinate", coordinate)
+                .finish_non_exhaustive(),
+        }
+    }
+}
+
+/// A constraint with its default enable flag (the flag itself lives in each State).
+#[derive(Clone, Debug)]
+pub struct ConstraintDescription {
+    /// Name, used only in error messages.
+    pub name: String,
+    /// Enabled in the default state (OpenSim `isEnforced`, or `locked` for a lock).
+    pub enabled: bool,
+    /// The equations.
+    pub kind: ConstraintKind,
+}
+
+/// Everything needed to build a Simbody system.
+#[derive(Clone, Debug, Default)]
+pub struct MultibodyDescription {
+    /// Uniform gravity in Ground (m/s²).
+    pub gravity: [f64; 3],
+    /// Bodies in tree order (every parent before its children).
+    pub bodies: Vec<BodyDescription>,
+    /// Constraints; their indices are the constraint indices of the built system.
+    pub constraints: Vec<ConstraintDescription>,
+}
+
+/// Inertia about the body origin from inertia about the mass centre c (parallel-axis theorem,
+/// as OpenSim's `Inertia::shiftFromMassCenter`): I_o = I_c + m(|c|²𝟙 − c cᵀ).
+/// Layout Ixx, Iyy, Izz, Ixy, Ixz, Iyz (products are matrix entries, kg·m²).
+pub fn shift_inertia_to_origin(inertia_com: [f64; 6], mass: f64, c: [f64; 3]) -> [f64; 6] {
+    // Same operation order as Simbody's Inertia::pointMassAt, so results agree bit for bit.
+    let mp = [mass * c[0], mass * c[1], mass * c[2]];
+    let (mxx, myy, mzz) = (mp[0] * c[0], mp[1] * c[1], mp[2] * c[2]);
+    let (nmx, nmy) = (-mp[0], -mp[1]);
+    let point = [myy + mzz, mxx + mzz, mxx + myy, nmx * c[1], nmx * c[2], nmy * c[2]];
+    let mut out = inertia_com;
+    for (o, p) in out.iter_mut().zip(point) {
+        *o += p;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inertia_shift_point_mass() {
+        // A point mass m at c = (0, 2, 0): I_o = m·diag(4, 0, 4) exactly.
+        let i = shift_inertia_to_origin([0.0; 6], 3.0, [0.0, 2.0, 0.0]);
+        assert_eq!(i, [12.0, 0.0, 12.0, 0.0, 0.0, 0.0]);
+        // Off-diagonal: c = (1, 1, 0) ⇒ Ixy = −m.
+        let i = shift_inertia_to_origin([0.0; 6], 2.0, [1.0, 1.0, 0.0]);
+        assert_eq!(i[3], -2.0);
+    }
+}
