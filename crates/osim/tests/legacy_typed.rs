@@ -1,0 +1,131 @@
+//! A legacy (2.x/3.x layout) model read by handsim must be the same typed model as OpenSim's own
+//! 4.x rewrite of it (`tests/reference/legacy/<name>.4x.osim`, printed by
+//! `tools/oracle/legacy.py` after OpenSim upgraded the file on load).
+//!
+//! Compared: the whole typed `Model` with `PartialEq` (exact: both sides are parsed from decimal
+//! text; OpenSim's upgrade rounds moved numbers to 6 significant digits and prints 17, so the
+//! doubles agree exactly only if our upgrade rounds the same way), except for what legitimately
+//! differs between a file and OpenSim's print of it:
+//! * `document_version` (30000 vs 40600) and `folder`;
+//! * the Millard curve fields OpenSim's constructor rewrites before printing (trap 7: in the
+//!   damped model ActiveForceLengthCurve `minimum_value` → 0, ForceVelocityCurve
+//!   `concentric/eccentric_slope_at_vmax` → 0): the print holds the finalized values, the legacy
+//!   file the raw ones. We check the print's values are those fix-ups, then compare the rest.
+//!
+//! OpenSim's print keeps the `<defaults>` block and omits every property whose value came from a
+//! default, so the print only reads right with the defaults applied: the test runs the print
+//! through `upgrade_model` (which applies `<defaults>` at every version) before typing it.
+
+use std::path::{Path, PathBuf};
+
+use handsim_osim::upgrade::upgrade_model;
+use handsim_osim::xml::{self, Element};
+use handsim_osim::{read, read_str, ForceKind, Model, ReadOptions};
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// Writes an element tree back as XML text (escaping text and attribute values).
+fn write_xml(el: &Element, out: &mut String) {
+    fn esc(s: &str, attr: bool) -> String {
+        let mut o = String::with_capacity(s.len());
+        for c in s.chars() {
+            match c {
+                '&' => o.push_str("&amp;"),
+                '<' => o.push_str("&lt;"),
+                '>' => o.push_str("&gt;"),
+                '"' if attr => o.push_str("&quot;"),
+                c => o.push(c),
+            }
+        }
+        o
+    }
+    out.push('<');
+    out.push_str(&el.name);
+    for (k, v) in &el.attributes {
+        out.push_str(&format!(" {k}=\"{}\"", esc(v, true)));
+    }
+    out.push('>');
+    out.push_str(&esc(&el.text, false));
+    for c in &el.children {
+        write_xml(c, out);
+    }
+    out.push_str(&format!("</{}>", el.name));
+}
+
+/// Reads OpenSim's print `path` with its `<defaults>` applied (see the module doc).
+fn read_print(path: &Path) -> Model {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let doc = xml::parse(&bytes, path).unwrap_or_else(|e| panic!("{e}"));
+    let version: u32 = doc.root.attr("Version").expect("Version").parse().unwrap();
+    let mut model = doc.root.children[0].clone();
+    let notes = upgrade_model(&mut model, version).unwrap_or_else(|e| panic!("{e}"));
+    assert!(notes.is_empty(), "{notes:?}");
+    let mut text = format!("<OpenSimDocument Version=\"{version}\">");
+    write_xml(&model, &mut text);
+    text.push_str("</OpenSimDocument>");
+    read_str(&text, &path.display().to_string(), &ReadOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"))
+        .model
+}
+
+/// Makes `printed` comparable with `legacy`: copies what legitimately differs (see the module
+/// doc) after checking the print holds OpenSim's finalized values there.
+fn align(legacy: &Model, printed: &mut Model) {
+    printed.document_version = legacy.document_version;
+    printed.folder = legacy.folder.clone();
+    for (l, p) in legacy.forces.iter().zip(printed.forces.iter_mut()) {
+        if let (ForceKind::Millard2012(lm), ForceKind::Millard2012(pm)) = (&l.kind, &mut p.kind) {
+            assert_eq!(pm.active_force_length_curve.minimum_value, 0.0, "{}", l.name);
+            assert_eq!(pm.force_velocity_curve.concentric_slope_at_vmax, 0.0);
+            assert_eq!(pm.force_velocity_curve.eccentric_slope_at_vmax, 0.0);
+            pm.active_force_length_curve.minimum_value =
+                lm.active_force_length_curve.minimum_value;
+            pm.force_velocity_curve.concentric_slope_at_vmax =
+                lm.force_velocity_curve.concentric_slope_at_vmax;
+            pm.force_velocity_curve.eccentric_slope_at_vmax =
+                lm.force_velocity_curve.eccentric_slope_at_vmax;
+        }
+    }
+}
+
+/// Line diff of the two models' debug renderings, for a readable failure.
+fn describe_difference(a: &Model, b: &Model) -> String {
+    let (a, b) = (format!("{a:#?}"), format!("{b:#?}"));
+    let (la, lb): (Vec<&str>, Vec<&str>) = (a.lines().collect(), b.lines().collect());
+    let mut out = String::new();
+    for (i, (x, y)) in la.iter().zip(lb.iter()).enumerate() {
+        if x != y {
+            out.push_str(&format!("line {i}:\n  legacy : {x}\n  OpenSim: {y}\n"));
+            if out.len() > 4000 {
+                break;
+            }
+        }
+    }
+    if la.len() != lb.len() {
+        out.push_str(&format!("({} vs {} lines)\n", la.len(), lb.len()));
+    }
+    out
+}
+
+fn check_model(stem: &str) {
+    let legacy_path = repo().join(format!("models/legacy/{stem}.osim"));
+    let print_path = repo().join(format!("tests/reference/legacy/{stem}.4x.osim"));
+    let legacy = read(&legacy_path, &ReadOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"))
+        .model;
+    let mut printed = read_print(&print_path);
+    align(&legacy, &mut printed);
+    if legacy != printed {
+        panic!(
+            "{stem}: typed legacy model differs from OpenSim's 4.x print:\n{}",
+            describe_difference(&legacy, &printed)
+        );
+    }
+}
+
+#[test]
+fn finger3x_30000_equals_opensims_rewrite() {
+    check_model("finger3x_30000");
+}
