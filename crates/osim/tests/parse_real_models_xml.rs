@@ -5,11 +5,16 @@ use std::path::PathBuf;
 fn shared_models() -> Option<PathBuf> {
     let dir = std::env::var_os("HANDSIM_SHARED_MODELS")
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models"));
+        .unwrap_or_else(|| {
+            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models")
+        });
     if dir.is_dir() {
         Some(dir)
     } else {
-        eprintln!("SKIPPED: shared models not found at {} (set HANDSIM_SHARED_MODELS)", dir.display());
+        eprintln!(
+            "SKIPPED: shared models not found at {} (set HANDSIM_SHARED_MODELS)",
+            dir.display()
+        );
         None
     }
 }
