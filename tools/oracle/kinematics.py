@@ -1,0 +1,327 @@
+#!/usr/bin/env python3
+"""OpenSim 4.6 kinematics oracle: postures, body poses, muscle path lengths, lengthening
+speeds, moment arms and wrap activity for ARMS and MoBL.
+
+For each model (fixed seed) it builds a list of postures:
+  * "default":     every coordinate at its default value;
+  * "sweep":       one independent coordinate at 0, 1/4, 1/2, 3/4, 1 of its (sampling) range,
+                   the others at default (range ends put couplers at their ends);
+  * "wrap_switch": pairs of postures bracketing a point of a sweep where some muscle's set of
+                   active wrap objects changes (found on a 17-point sweep, bisected 10 times:
+                   the pair is closer than range/16/1024); they sit on both sides of a switch,
+                   so a comparison there is sensitive to the switch decision itself;
+  * "random":      every independent coordinate uniform in its sampling range.
+Independent coordinates are set, then `model.assemble(state)` makes the dependent (coupled)
+coordinates follow; the q recorded are the values after assembly. Speeds: independent u
+uniform in [-1, 1] (rad/s or m/s); dependent u = scale_factor * f'(q_indep) * u_indep from the
+CoordinateCouplerConstraint function, checked by Simbody's velocity constraint error
+(`uerr_max` in each posture).
+Sampling range = the coordinate's range, clipped to [-pi, pi] (rotational) or [-0.5, 0.5] m
+(translational) where the range is wider (MoBL's ground-thorax joint has +-2 pi, +-100 m).
+
+Per posture it records q, u (coordinate-set order), every body's origin in ground and
+rotation matrix (row-major, ground <- body), every muscle's path length (m) and lengthening
+speed (m/s), every moment arm (m, or dimensionless for translational coordinates) with
+|ma| > 1e-12 as [muscle index, coordinate index, value] for every muscle x non-locked
+coordinate (dependent coordinates included, as OpenSim returns them), and per muscle the
+number of points of getCurrentPath and which of its PathWraps are active.
+
+Output: tests/reference/kinematics/<model>.json, one posture per line, floats by repr.
+The header records the model file's sha256, seed, counts and sampling ranges.
+
+Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/kinematics.py [arms|mobl|all]
+Env:  HANDSIM_SHARED_MODELS (default <repo>/../shared/models)
+"""
+import hashlib
+import json
+import math
+import os
+import random
+import sys
+import time
+
+import opensim as osim
+
+REPO = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+OUT = os.path.join(REPO, "tests", "reference", "kinematics")
+MODELS_DIR = os.environ.get("HANDSIM_SHARED_MODELS", os.path.join(REPO, "..", "shared", "models"))
+
+SEED = 20261213
+MA_THRESHOLD = 1e-12
+SWEEP_FRACTIONS = [0.0, 0.25, 0.5, 0.75, 1.0]
+SWITCH_SCAN_POINTS = 17
+SWITCH_BISECTIONS = 10
+MAX_SWITCH_PAIRS = 30
+
+MODELS = {
+    "arms": {"file": "arms/Hand_Wrist_Model_for_development.osim", "postures": 300},
+    "mobl": {"file": "mobl/MOBL_ARMS_41.osim", "postures": 200},
+}
+
+MOTION = {1: "rotational", 2: "translational", 3: "coupled"}
+
+
+def sha256(path):
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        h.update(f.read())
+    return h.hexdigest()
+
+
+class Oracle:
+    def __init__(self, key):
+        self.key = key
+        self.path = os.path.join(MODELS_DIR, MODELS[key]["file"])
+        self.model = osim.Model(self.path)
+        self.state = self.model.initSystem()
+        m = self.model
+        cs = m.getCoordinateSet()
+        self.coords = [cs.get(i) for i in range(cs.getSize())]
+        self.cindex = {c.getName(): i for i, c in enumerate(self.coords)}
+        # Couplers: dependent coordinate -> (independent coordinate names, function, scale)
+        self.couplers = []
+        ct = m.getConstraintSet()
+        for i in range(ct.getSize()):
+            cc = osim.CoordinateCouplerConstraint.safeDownCast(ct.get(i))
+            if cc is None:
+                continue
+            ind = cc.getIndependentCoordinateNames()
+            names = [ind.get(k) for k in range(ind.getSize())]
+            scale = float(cc.getPropertyByName("scale_factor").toString())
+            self.couplers.append((cc.getDependentCoordinateName(), names, cc.getFunction(), scale))
+        self.dependent = {d for d, _, _, _ in self.couplers}
+        self.locked = {c.getName() for c in self.coords if c.getDefaultLocked()}
+        self.independent = [
+            i for i, c in enumerate(self.coords)
+            if c.getName() not in self.dependent and c.getName() not in self.locked
+        ]
+        self.ranges = []
+        for c in self.coords:
+            lo, hi = c.getRangeMin(), c.getRangeMax()
+            lim = 0.5 if c.getMotionType() == 2 else math.pi
+            self.ranges.append((max(lo, -lim), min(hi, lim)))
+        bs = m.getBodySet()
+        self.bodies = [bs.get(i) for i in range(bs.getSize())]
+        ms = m.getMuscles()
+        self.muscles = [ms.get(i) for i in range(ms.getSize())]
+        self.paths = [mu.getGeometryPath() for mu in self.muscles]
+        self.wraps = []
+        for p in self.paths:
+            ws = p.getWrapSet()
+            self.wraps.append([ws.get(k).getWrapObject().getName() for k in range(ws.getSize())])
+        self.ma_coords = [i for i, c in enumerate(self.coords) if c.getName() not in self.locked]
+
+    # -- setting a posture ------------------------------------------------------------
+    def set_posture(self, qind, uind):
+        """qind/uind: dict coordinate index -> value for independent coordinates."""
+        s = self.state
+        for i, c in enumerate(self.coords):
+            if i in qind:
+                c.setValue(s, qind[i], False)
+        self.model.assemble(s)
+        for i, c in enumerate(self.coords):
+            c.setSpeedValue(s, uind.get(i, 0.0) if i in self.independent else 0.0)
+        # dependent speeds from the coupler functions (chain rule)
+        for dep, names, fn, scale in self.couplers:
+            x = osim.Vector(len(names), 0.0)
+            for k, n in enumerate(names):
+                x.set(k, self.coords[self.cindex[n]].getValue(s))
+            udep = 0.0
+            for k, n in enumerate(names):
+                order = osim.StdVectorInt()
+                order.append(k)
+                udep += scale * fn.calcDerivative(order, x) * self.coords[self.cindex[n]].getSpeedValue(s)
+            self.coords[self.cindex[dep]].setSpeedValue(s, udep)
+        self.model.realizeVelocity(s)
+
+    def wrap_signature(self):
+        sig = []
+        for k, p in enumerate(self.paths):
+            sig.append(self.active_wraps(k, p.getCurrentPath(self.state)))
+        return tuple(sig)
+
+    def active_wraps(self, k, cp):
+        active = []
+        for j in range(cp.getSize()):
+            w = osim.PathWrapPoint.safeDownCast(cp.get(j))
+            if w is not None:
+                wi = self.wraps[k].index(w.getWrapObject().getName())
+                if wi not in active:
+                    active.append(wi)
+        return tuple(active)
+
+    # -- recording --------------------------------------------------------------------
+    def record(self, kind):
+        s = self.state
+        q = [c.getValue(s) for c in self.coords]
+        u = [c.getSpeedValue(s) for c in self.coords]
+        uerr = s.getUErr()
+        uerr_max = max([abs(uerr.get(i)) for i in range(uerr.size())] + [0.0])
+        body_p, body_R = [], []
+        for b in self.bodies:
+            X = b.getTransformInGround(s)
+            p = X.p()
+            R = X.R().asMat33()
+            body_p.append([p.get(i) for i in range(3)])
+            body_R.append([R.get(i, j) for i in range(3) for j in range(3)])
+        lengths, speeds, path_info, mas = [], [], [], []
+        for k, p in enumerate(self.paths):
+            lengths.append(p.getLength(s))
+            speeds.append(p.getLengtheningSpeed(s))
+            cp = p.getCurrentPath(s)
+            path_info.append([cp.getSize(), list(self.active_wraps(k, cp))])
+        for k, p in enumerate(self.paths):
+            for ci in self.ma_coords:
+                ma = p.computeMomentArm(s, self.coords[ci])
+                if abs(ma) > MA_THRESHOLD:
+                    mas.append([k, ci, ma])
+        return {
+            "kind": kind,
+            "q": q,
+            "u": u,
+            "uerr_max": uerr_max,
+            "body_p": body_p,
+            "body_R": body_R,
+            "length": lengths,
+            "lengthening_speed": speeds,
+            "moment_arms": mas,
+            "path": path_info,
+        }
+
+    # -- posture list -----------------------------------------------------------------
+    def defaults(self):
+        return {i: self.coords[i].getDefaultValue() for i in self.independent}
+
+    def postures(self, rng):
+        n_total = MODELS[self.key]["postures"]
+        out = [("default", self.defaults())]
+        for i in self.independent:
+            lo, hi = self.ranges[i]
+            for f in SWEEP_FRACTIONS:
+                q = self.defaults()
+                q[i] = lo + f * (hi - lo)
+                out.append(("sweep", q))
+        # wrap switches along single-coordinate sweeps
+        pairs = []
+        zero_u = {}
+        for i in self.independent:
+            lo, hi = self.ranges[i]
+            xs = [lo + (hi - lo) * k / (SWITCH_SCAN_POINTS - 1) for k in range(SWITCH_SCAN_POINTS)]
+            sigs = []
+            for x in xs:
+                q = self.defaults()
+                q[i] = x
+                self.set_posture(q, zero_u)
+                sigs.append(self.wrap_signature())
+            for k in range(len(xs) - 1):
+                if sigs[k] == sigs[k + 1]:
+                    continue
+                a, b, sa = xs[k], xs[k + 1], sigs[k]
+                for _ in range(SWITCH_BISECTIONS):
+                    mid = 0.5 * (a + b)
+                    q = self.defaults()
+                    q[i] = mid
+                    self.set_posture(q, zero_u)
+                    if self.wrap_signature() == sa:
+                        a = mid
+                    else:
+                        b = mid
+                pairs.append((i, a, b))
+        # keep at most MAX_SWITCH_PAIRS, spread over the list deterministically
+        if len(pairs) > MAX_SWITCH_PAIRS:
+            step = len(pairs) / MAX_SWITCH_PAIRS
+            pairs = [pairs[int(k * step)] for k in range(MAX_SWITCH_PAIRS)]
+        for i, a, b in pairs:
+            for x in (a, b):
+                q = self.defaults()
+                q[i] = x
+                out.append(("wrap_switch", q))
+        while len(out) < n_total:
+            q = {i: rng.uniform(*self.ranges[i]) for i in self.independent}
+            out.append(("random", q))
+        return out, len(pairs)
+
+
+def fmt(obj):
+    return json.dumps(obj, sort_keys=True, separators=(",", ":"), allow_nan=False)
+
+
+def run(key):
+    t0 = time.time()
+    o = Oracle(key)
+    rng = random.Random(f"{SEED}-{key}")
+    postures, n_pairs = o.postures(rng)
+    t_plan = time.time() - t0
+    records = []
+    for kind, q in postures:
+        u = {i: rng.uniform(-1.0, 1.0) for i in o.independent}
+        o.set_posture(q, u)
+        records.append(o.record(kind))
+    elapsed = time.time() - t0
+    counts = {}
+    for r in records:
+        counts[r["kind"]] = counts.get(r["kind"], 0) + 1
+    header = {
+        "generator": {
+            "script": "tools/oracle/kinematics.py",
+            "opensim_version": osim.GetVersion(),
+            "model_file": MODELS[key]["file"],
+            "model_sha256": sha256(o.path),
+            "seed": SEED,
+            "counts": counts,
+            "moment_arm_threshold": MA_THRESHOLD,
+            "sweep_fractions": SWEEP_FRACTIONS,
+            "switch_scan_points": SWITCH_SCAN_POINTS,
+            "switch_bisections": SWITCH_BISECTIONS,
+        },
+        "coordinates": [
+            {
+                "name": c.getName(),
+                "path": c.getAbsolutePathString(),
+                "motion_type": MOTION.get(c.getMotionType(), str(c.getMotionType())),
+                "dependent": c.getName() in o.dependent,
+                "locked": c.getName() in o.locked,
+                "range": [c.getRangeMin(), c.getRangeMax()],
+                "sample_range": list(o.ranges[i]),
+                "default_value": c.getDefaultValue(),
+            }
+            for i, c in enumerate(o.coords)
+        ],
+        "couplers": [
+            {"dependent": d, "independent": n, "scale_factor": sc} for d, n, _, sc in o.couplers
+        ],
+        "bodies": [b.getName() for b in o.bodies],
+        "muscles": [
+            {"name": mu.getName(), "path": mu.getAbsolutePathString(), "wraps": o.wraps[k]}
+            for k, mu in enumerate(o.muscles)
+        ],
+        "moment_arm_coordinates": o.ma_coords,
+    }
+    os.makedirs(OUT, exist_ok=True)
+    dest = os.path.join(OUT, f"{key}.json")
+    tmp = dest + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("{\n")
+        for k in sorted(header):
+            f.write(f"{json.dumps(k)}:{fmt(header[k])},\n")
+        f.write('"postures":[\n')
+        f.write(",\n".join(fmt(r) for r in records))
+        f.write("\n]\n}\n")
+    os.replace(tmp, dest)
+    size = os.path.getsize(dest)
+    print(f"kinematics.py: {key}: {len(records)} postures {counts}, {n_pairs} wrap-switch pairs, "
+          f"planning {t_plan:.1f} s, total {elapsed:.1f} s, {size / 1e6:.2f} MB -> "
+          f"{os.path.relpath(dest, REPO)}", file=sys.stderr)
+
+
+def main():
+    which = sys.argv[1] if len(sys.argv) > 1 else "all"
+    keys = list(MODELS) if which == "all" else [which]
+    for k in keys:
+        if k not in MODELS:
+            sys.exit(f"unknown model {k!r}; use one of {list(MODELS)} or all")
+        run(k)
+
+
+if __name__ == "__main__":
+    main()
