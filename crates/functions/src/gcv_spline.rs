@@ -59,7 +59,7 @@ impl GcvSpline {
             x,
             y,
             2 * half_order,
-            " (2·half_order)",
+            " (2·half_order; Simbody's fitter throws otherwise)",
             Monotonic::Strict,
         )?;
         let criterion = if error_variance < 0.0 {

@@ -129,7 +129,8 @@ pub(crate) fn fit(m: usize, x: &[f64], y: &[f64], criterion: Criterion) -> Vec<f
                 grown = true;
                 break;
             }
-            if stat[4] >= 999_999_999_999_999.88 {
+            // GCVSPL's literal 999999999999999.88 (= this double): p at its upper clamp
+            if stat[4] >= 999_999_999_999_999.9 {
                 hit_top = true;
                 break;
             }
