@@ -1,0 +1,362 @@
+"""OpenSim 4.6 reference cases for path wrapping over cylinders, spheres and tori, and for
+paths with two PathWraps (refinement, multi-pass iteration, order swap).
+
+Each case is a tiny model built here: ground plus two bodies on FreeJoints ("b1", "b2"), one
+PathActuator whose path has points on ground / b1 / b2, and one or two wrap objects on ground or
+b1 with random size, pose and quadrant. The bodies are posed and given speeds through their
+FreeJoint coordinates; the case records what a path evaluator needs as input (body poses and
+spatial velocities in ground, the path definition) and OpenSim's answers: getLength,
+getLengtheningSpeed and getCurrentPath (each point's body and location in that body, plus the
+wrap length stored on the second wrap point).
+
+Body indices: 0 = ground, 1 = b1, 2 = b2.
+
+usage (from the repository root): ${HANDSIM_PYTHON:-python3} tools/oracle/wrap_cases.py
+writes tests/reference/wrap/{cylinder,sphere,torus,multi}.json
+"""
+import json
+import math
+import os
+import random
+import sys
+
+import opensim as osim
+
+OUT = os.path.join("tests", "reference", "wrap")
+QUADRANTS = ["all", "+x", "-x", "+y", "-y", "+z", "-z"]
+
+
+def vec(v):
+    return [float(v.get(i)) for i in range(3)]
+
+
+def rand_unit(rng):
+    while True:
+        v = [rng.uniform(-1, 1) for _ in range(3)]
+        n = math.sqrt(sum(x * x for x in v))
+        if 0.1 < n <= 1:
+            return [x / n for x in v]
+
+
+def rotation_xyz(a):
+    """Body-fixed XYZ rotation matrix (rows), R = Rx(a0) Ry(a1) Rz(a2)."""
+    r = osim.Rotation()
+    r.setRotationToBodyFixedXYZ(osim.Vec3(*a))
+    m = r.toMat33()
+    return [[m.get(i, j) for j in range(3)] for i in range(3)]
+
+
+def mat_vec(m, v):
+    return [sum(m[i][j] * v[j] for j in range(3)) for i in range(3)]
+
+
+def mat_t_vec(m, v):
+    return [sum(m[j][i] * v[j] for j in range(3)) for i in range(3)]
+
+
+def add(a, b):
+    return [x + y for x, y in zip(a, b)]
+
+
+def sub(a, b):
+    return [x - y for x, y in zip(a, b)]
+
+
+def scale(a, k):
+    return [x * k for x in a]
+
+
+def make_wrap(w):
+    kind = w["kind"]
+    if kind == "cylinder":
+        o = osim.WrapCylinder()
+        o.set_radius(w["radius"])
+        o.set_length(w["length"])
+    elif kind == "sphere":
+        o = osim.WrapSphere()
+        o.set_radius(w["radius"])
+    elif kind == "torus":
+        o = osim.WrapTorus()
+        o.set_inner_radius(w["inner_radius"])
+        o.set_outer_radius(w["outer_radius"])
+    else:
+        raise ValueError(kind)
+    o.setName(w["name"])
+    o.set_xyz_body_rotation(osim.Vec3(*w["xyz_body_rotation"]))
+    o.set_translation(osim.Vec3(*w["translation"]))
+    o.set_quadrant(w["quadrant"])
+    o.set_active(w["active"])
+    return o
+
+
+def run_case(case):
+    """Builds the model of `case`, poses it, and adds OpenSim's outputs to `case`."""
+    m = osim.Model()
+    ground = m.getGround()
+    bodies = [ground]
+    for name in ("b1", "b2"):
+        b = osim.Body(name, 1.0, osim.Vec3(0), osim.Inertia(0.01, 0.01, 0.01))
+        m.addBody(b)
+        m.addJoint(osim.FreeJoint("j_" + name, ground, b))
+        bodies.append(b)
+    wrap_objs = []
+    for w in case["wrap_objects"]:
+        o = make_wrap(w)
+        bodies[w["body"]].addWrapObject(o)
+        wrap_objs.append(o)
+    pa = osim.PathActuator()
+    pa.setName("pa")
+    for k, p in enumerate(case["points"]):
+        pa.addNewPathPoint("p%d" % k, bodies[p["body"]], osim.Vec3(*p["location"]))
+    m.addForce(pa)
+    gp = osim.GeometryPath.safeDownCast(pa.updPath())
+    for pw in case["path_wraps"]:
+        gp.addPathWrap(wrap_objs[pw["wrap_object"]])
+    pws = gp.updWrapSet()
+    for k, pw in enumerate(case["path_wraps"]):
+        w = pws.get(k)
+        w.set_range(0, pw["range"][0])
+        w.set_range(1, pw["range"][1])
+    s = m.initSystem()
+    cs = m.getCoordinateSet()
+    # Coordinates: j_b1 (3 rotations, 3 translations), then j_b2.
+    for k in range(12):
+        cs.get(k).setValue(s, case["q"][k], False)
+        cs.get(k).setSpeedValue(s, case["u"][k])
+    m.realizeVelocity(s)
+    poses, vels = [], []
+    for b in bodies:
+        X = b.getTransformInGround(s)
+        R = X.R().toMat33()
+        poses.append({"rotation": [[R.get(i, j) for j in range(3)] for i in range(3)],
+                      "translation": vec(X.p())})
+        V = b.getVelocityInGround(s)
+        vels.append({"angular": vec(V.get(0)), "linear": vec(V.get(1))})
+    case["body_poses"] = poses
+    case["body_velocities"] = vels
+    length = gp.getLength(s)
+    cp = gp.getCurrentPath(s)
+    pts = []
+    for k in range(cp.getSize()):
+        p = cp.get(k)
+        frame = p.getParentFrame().getName()
+        body = {"ground": 0, "b1": 1, "b2": 2}[frame]
+        entry = {"body": body, "location": vec(p.getLocation(s))}
+        wp = osim.PathWrapPoint.safeDownCast(p)
+        if wp is not None:
+            entry["wrap_object"] = wp.getWrapObject().getName()
+            entry["wrap_length"] = float(wp.getWrapLength(s))
+        pts.append(entry)
+    case["length"] = float(length)
+    case["lengthening_speed"] = float(gp.getLengtheningSpeed(s))
+    case["current_path"] = pts
+    return case
+
+
+def free_coords(rng, R_angles, origin):
+    return list(R_angles) + list(origin)
+
+
+def place_body(rng, desired_ground, local):
+    """FreeJoint q (3 body-fixed XYZ angles, then origin) so that `local` lands on
+    `desired_ground`."""
+    ang = [rng.uniform(-math.pi, math.pi) for _ in range(3)]
+    R = rotation_xyz(ang)
+    origin = sub(desired_ground, mat_vec(R, local))
+    return ang + origin, R, origin
+
+
+def random_speeds(rng):
+    return [rng.uniform(-2, 2) for _ in range(3)] + [rng.uniform(-0.3, 0.3) for _ in range(3)]
+
+
+def two_point_case(rng, name, wrap, wrap_on_b1, p1_obj, p2_obj):
+    """A path from a ground point to a b2 point passing a wrap object (on ground or b1);
+    p1_obj / p2_obj are the end points in the wrap object's own frame."""
+    # b1 pose (carries the wrap object if wrap_on_b1).
+    b1_ang = [rng.uniform(-math.pi, math.pi) for _ in range(3)]
+    b1_org = [rng.uniform(-0.05, 0.05) for _ in range(3)]
+    Rb1 = rotation_xyz(b1_ang)
+    Rw = rotation_xyz(wrap["xyz_body_rotation"])
+    tw = wrap["translation"]
+
+    def obj_to_ground(p):
+        in_body = add(mat_vec(Rw, p), tw)
+        if wrap_on_b1:
+            return add(mat_vec(Rb1, in_body), b1_org)
+        return in_body
+
+    g1 = obj_to_ground(p1_obj)
+    g2 = obj_to_ground(p2_obj)
+    local2 = [rng.uniform(-0.03, 0.03) for _ in range(3)]
+    q2, _, _ = place_body(rng, g2, local2)
+    wrap = dict(wrap)
+    wrap["body"] = 1 if wrap_on_b1 else 0
+    wrap["name"] = "w0"
+    return {
+        "name": name,
+        "points": [{"body": 0, "location": g1}, {"body": 2, "location": local2}],
+        "wrap_objects": [wrap],
+        "path_wraps": [{"wrap_object": 0, "method": "hybrid", "range": [-1, -1]}],
+        "q": b1_ang + b1_org + q2,
+        "u": random_speeds(rng) + random_speeds(rng),
+    }
+
+
+def random_pose(rng):
+    return ([rng.uniform(-math.pi, math.pi) for _ in range(3)],
+            [rng.uniform(-0.02, 0.02) for _ in range(3)])
+
+
+def straddling_points(rng, scale_r, axis_z=False):
+    """Two end points on roughly opposite sides of the origin, at 1.3–4 radii, with random
+    offsets so that some segments miss the object."""
+    d = rand_unit(rng)
+    if axis_z:
+        d[2] *= 0.3
+    r1 = rng.uniform(1.3, 4.0) * scale_r
+    r2 = rng.uniform(1.3, 4.0) * scale_r
+    off = [rng.uniform(-1.2, 1.2) * scale_r for _ in range(3)]
+    p1 = add(scale(d, r1), off)
+    e = add(scale(d, -1.0), scale(rand_unit(rng), rng.uniform(0.0, 0.8)))
+    p2 = add(scale(e, r2), off)
+    return p1, p2
+
+
+def cylinder_cases(rng):
+    cases = []
+    for k in range(48):
+        R = rng.uniform(0.005, 0.03)
+        ang, tr = random_pose(rng)
+        q = QUADRANTS[k % len(QUADRANTS)]
+        wrap = {"kind": "cylinder", "radius": R, "length": rng.uniform(0.02, 0.2),
+                "xyz_body_rotation": ang, "translation": tr, "quadrant": q,
+                "active": k % 23 != 22}
+        p1, p2 = straddling_points(rng, R, axis_z=True)
+        if k % 11 == 5:  # an end point inside the radius
+            p2 = [0.5 * R, 0.0, p2[2]]
+        cases.append(two_point_case(rng, "cylinder_%02d_%s" % (k, q), wrap, k % 3 == 1, p1, p2))
+    return cases
+
+
+def sphere_cases(rng):
+    cases = []
+    for k in range(36):
+        R = rng.uniform(0.005, 0.03)
+        ang, tr = random_pose(rng)
+        q = QUADRANTS[k % len(QUADRANTS)]
+        wrap = {"kind": "sphere", "radius": R, "xyz_body_rotation": ang, "translation": tr,
+                "quadrant": q, "active": True}
+        p1, p2 = straddling_points(rng, R)
+        cases.append(two_point_case(rng, "sphere_%02d_%s" % (k, q), wrap, k % 3 == 1, p1, p2))
+    return cases
+
+
+def torus_cases(rng):
+    cases = []
+    for k in range(36):
+        rin = rng.uniform(0.003, 0.012)
+        rout = rng.uniform(0.02, 0.05)
+        ang, tr = random_pose(rng)
+        q = QUADRANTS[k % len(QUADRANTS)]
+        wrap = {"kind": "torus", "inner_radius": rin, "outer_radius": rout,
+                "xyz_body_rotation": ang, "translation": tr, "quadrant": q, "active": True}
+        # A path through the hole whose chord crosses the plane z = 0 near the tube (mostly
+        # through it, so that it must bend round the tube's inner side; sometimes just inside
+        # or outside it), in a random direction phi.
+        z1 = rng.uniform(0.5, 3.0) * rout
+        z2 = -rng.uniform(0.5, 3.0) * rout
+        a1 = rng.uniform(-0.5, 0.5) * rout
+        x0 = rout + rng.uniform(-2.0, 1.0) * rin
+        a2 = a1 + (x0 - a1) * (z1 - z2) / z1
+        y1 = rng.uniform(-0.3, 0.3) * rin
+        y2 = rng.uniform(-0.3, 0.3) * rin
+        if k % 2 == 1:
+            z1, z2, a1, a2, y1, y2 = z2, z1, a2, a1, y2, y1
+        phi = rng.uniform(-math.pi, math.pi)
+        c, sn = math.cos(phi), math.sin(phi)
+        p1 = [c * a1 - sn * y1, sn * a1 + c * y1, z1]
+        p2 = [c * a2 - sn * y2, sn * a2 + c * y2, z2]
+        cases.append(two_point_case(rng, "torus_%02d_%s" % (k, q), wrap, k % 3 == 1, p1, p2))
+    return cases
+
+
+def multi_cases(rng):
+    """Two wrap objects (on ground) between a ground point and a b2 point, sometimes with a
+    via point on b1 and PathWrap ranges."""
+    cases = []
+    kinds = [("cylinder", "cylinder"), ("cylinder", "sphere"), ("sphere", "cylinder"),
+             ("cylinder", "torus"), ("torus", "cylinder"), ("sphere", "sphere")]
+    for k in range(36):
+        ka, kb = kinds[k % len(kinds)]
+        objs = []
+        centres = [[-0.03, 0.0, 0.0], [0.03, rng.uniform(-0.01, 0.01), 0.0]]
+        for n, (kind, c) in enumerate(zip((ka, kb), centres)):
+            ang = [rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4), rng.uniform(-math.pi, math.pi)]
+            tr = add(c, [rng.uniform(-0.005, 0.005) for _ in range(3)])
+            w = {"kind": kind, "xyz_body_rotation": ang, "translation": tr, "body": 0,
+                 "name": "w%d" % n, "quadrant": rng.choice(["all", "all", "+y", "-y", "+x"]),
+                 "active": True}
+            if kind == "cylinder":
+                w["radius"] = rng.uniform(0.006, 0.015)
+                w["length"] = rng.uniform(0.05, 0.2)
+            elif kind == "sphere":
+                w["radius"] = rng.uniform(0.006, 0.015)
+            else:
+                w["inner_radius"] = rng.uniform(0.003, 0.008)
+                w["outer_radius"] = rng.uniform(0.015, 0.03)
+                # Torus axis roughly along the path so the path threads the hole.
+                w["xyz_body_rotation"] = [rng.uniform(-0.3, 0.3), math.pi / 2 + rng.uniform(-0.3, 0.3), 0.0]
+            objs.append(w)
+        sag = rng.uniform(-0.03, 0.03)
+        g1 = [-0.09, sag + rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)]
+        g2 = [0.09, sag + rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)]
+        local2 = [rng.uniform(-0.02, 0.02) for _ in range(3)]
+        q2, _, _ = place_body(rng, g2, local2)
+        points = [{"body": 0, "location": g1}]
+        b1_ang = [rng.uniform(-math.pi, math.pi) for _ in range(3)]
+        b1_org = [0.0, 0.0, 0.0]
+        path_wraps = [{"wrap_object": 0, "method": "hybrid", "range": [-1, -1]},
+                      {"wrap_object": 1, "method": "hybrid", "range": [-1, -1]}]
+        if k % 4 == 3:
+            # Via point on b1 between the objects; each object limited to its half.
+            Rb1 = rotation_xyz(b1_ang)
+            via_g = [0.0, sag + rng.uniform(-0.02, 0.02), 0.0]
+            points.append({"body": 1, "location": mat_t_vec(Rb1, sub(via_g, b1_org))})
+            path_wraps[0]["range"] = [1, 2]
+            path_wraps[1]["range"] = [2, 3]
+        points.append({"body": 2, "location": local2})
+        if k % 6 == 1:
+            path_wraps.reverse()  # the second object listed first
+        cases.append({
+            "name": "multi_%02d_%s_%s" % (k, ka, kb),
+            "points": points,
+            "wrap_objects": objs,
+            "path_wraps": path_wraps,
+            "q": b1_ang + b1_org + q2,
+            "u": random_speeds(rng) + random_speeds(rng),
+        })
+    return cases
+
+
+def write(name, cases):
+    out = [run_case(c) for c in cases]
+    path = os.path.join(OUT, name + ".json")
+    with open(path, "w") as f:
+        json.dump({"generator": "tools/oracle/wrap_cases.py", "opensim": osim.__version__,
+                   "cases": out}, f, sort_keys=True, indent=1)
+        f.write("\n")
+    wrapped = sum(1 for c in out if any("wrap_object" in p for p in c["current_path"]))
+    print("%s: %d cases, %d wrapped" % (path, len(out), wrapped), file=sys.stderr)
+
+
+def main():
+    os.makedirs(OUT, exist_ok=True)
+    write("cylinder", cylinder_cases(random.Random(1)))
+    write("sphere", sphere_cases(random.Random(2)))
+    write("torus", torus_cases(random.Random(3)))
+    write("multi", multi_cases(random.Random(4)))
+
+
+if __name__ == "__main__":
+    main()
