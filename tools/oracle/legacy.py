@@ -3,10 +3,9 @@
 
 For every models/legacy/<name>.osim (written by us in the old layouts):
   1. load it with opensim.Model(path) (OpenSim upgrades old documents while reading);
-  2. print it back (before initSystem, which would bake Millard's curve fix-ups and display
-     components into the file) with model.printToXML into tests/reference/legacy/<name>.4x.osim — OpenSim's
+  2. initSystem() and print it back with model.printToXML into tests/reference/legacy/<name>.4x.osim — OpenSim's
      4.x rendering of our own model;
-  3. check that initSystem() succeeds and dump what OpenSim sees into tests/reference/legacy/<name>.json, with the same dumper as
+  3. dump what OpenSim sees into tests/reference/legacy/<name>.json, with the same dumper as
      tools/oracle/model_reference.py (bodies with mass/com/inertia, joints with parent/child
      frames and offsets, coordinates, path points with their frames and locations, wrap objects,
      constraints, forces with appliesForce, muscle properties, markers, contact geometry);
@@ -77,10 +76,11 @@ def main():
             continue
         printed = os.path.join(OUT_DIR, stem + ".4x.osim")
         model = osim.Model(path)
-        # Print before initSystem: finalizing rewrites some properties (Millard curve fix-ups,
-        # trap 7) and adds display components, which would then be in the file as if written.
-        model.printToXML(printed)
+        # Print after initSystem: before it, controllers still hold their 3.x actuator names
+        # privately (Controller::updateFromXMLNode) and would print an empty socket_actuators.
+        # (Millard's curve fix-ups are in the print either way: the constructor applies them.)
         model.initSystem()
+        model.printToXML(printed)
         data = dump_model(path)
         data["generated_by"] = "tools/oracle/legacy.py"
         again = dump_model(printed)

@@ -129,3 +129,8 @@ fn check_model(stem: &str) {
 fn finger3x_30000_equals_opensims_rewrite() {
     check_model("finger3x_30000");
 }
+
+#[test]
+fn linkage3x_30000_equals_opensims_rewrite() {
+    check_model("linkage3x_30000");
+}
