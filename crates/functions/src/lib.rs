@@ -22,9 +22,30 @@
 //! OpenSim); an empty `orders` gives the value. Units are those of the data (OpenSim stores angles
 //! in radians in these functions).
 //!
-//! Where OpenSim loads data it then evaluates as NaN or garbage (a SimmSpline with one point,
-//! decreasing abscissae, too few GCVSpline points) the constructors return an error instead; each
-//! constructor's documentation says what it rejects.
+//! # What OpenSim tolerates, and what these constructors do
+//!
+//! OpenSim validates almost nothing when it reads a function; problems surface at evaluation.
+//! The constructors reproduce every case OpenSim evaluates to numbers and reject the others with
+//! a [`FunctionError`] (the `.osim` reader adds the element path):
+//!
+//! | data | OpenSim 4.6 | here |
+//! |---|---|---|
+//! | SimmSpline with 0 or 1 point | loads; every evaluation is NaN (coefficients never built) | error `TooFewPoints` |
+//! | PiecewiseLinearFunction with < 2 points | loads; evaluation reads out of bounds | error `TooFewPoints` |
+//! | PiecewiseConstantFunction with 1 point | constant `y0` | same |
+//! | repeated abscissa (`x_i = x_{i+1}`) in SimmSpline / PiecewiseLinear / PiecewiseConstant | interval width floored at 1e-7, evaluates | same, bit for bit |
+//! | decreasing abscissae in those types | interval search may loop forever or read out of bounds | error `NotIncreasing` |
+//! | GCVSpline with < 2·half_order points, or x not strictly increasing | Simbody throws at the first evaluation | error |
+//! | GCVSpline `half_order` 0 | Simbody throws (degree must be positive and odd) | error; also > 32 (allocation-free evaluator limit) |
+//! | `x.len() != y.len()` | undefined (reads past the shorter array) | error `LengthMismatch` |
+//! | NaN / infinite data | propagates | error `NotFinite` |
+//! | StepFunction with equal start and end times | Simbody throws | error |
+//! | SimmSpline derivative order > 2, StepFunction order > 3 | throws | NaN |
+//! | NaN argument | NaN (PiecewiseConstant: `y[n/2]`) | NaN |
+//!
+//! Not implemented: `MultivariatePolynomialFunction` (OpenSim ≥ 4.5, greedy multivariate Horner
+//! scheme, first derivatives only, so unusable on CustomJoint axes; absent from our models) and
+//! `LinearFunction` with more than two coefficients (a multi-argument linear function in Simbody).
 #![warn(missing_docs)]
 
 mod error;
@@ -213,7 +234,9 @@ impl Function {
     /// gives the value.
     ///
     /// Orders above [`Function::max_derivative_order`] give NaN where OpenSim throws (SimmSpline
-    /// above 2, StepFunction above 3) and 0 where the derivative vanishes.
+    /// above 2, StepFunction above 3) and 0 where the derivative vanishes. A `LinearFunction`
+    /// differentiated once with respect to an argument other than 0 gives 0 (Simbody would
+    /// return the coefficient of that index, i.e. the intercept).
     #[inline]
     pub fn derivative(&self, x: &[f64], orders: &[usize]) -> f64 {
         match self {
