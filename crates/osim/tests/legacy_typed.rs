@@ -134,3 +134,8 @@ fn finger3x_30000_equals_opensims_rewrite() {
 fn linkage3x_30000_equals_opensims_rewrite() {
     check_model("linkage3x_30000");
 }
+
+#[test]
+fn elbow2x_20301_equals_opensims_rewrite() {
+    check_model("elbow2x_20301");
+}

@@ -529,7 +529,8 @@ fn invert_is_disabled(el: &mut Element, new_name: &str, cx: &mut Cx) {
 }
 
 /// Component, Version < 30500: whitespace is removed from names; a component without a `name`
-/// attribute is named after its lower-cased type (`PathWrap` → `pathwrap`). Duplicate names
+/// attribute (or an empty one) is named after its lower-cased type (`PathWrap` → `pathwrap`).
+/// Duplicate names
 /// among siblings are left for the reader (OpenSim appends `_0`, `_1`, … for every version).
 fn component_name(el: &mut Element, cx: &mut Cx) {
     match el.attr("name") {
@@ -545,8 +546,11 @@ fn component_name(el: &mut Element, cx: &mut Cx) {
             );
             el.set_attr("name", stripped);
         }
-        Some(_) => {}
-        None => {
+        Some(n) if !n.is_empty() => {}
+        // No name, or `name=""` (2.x files write those): OpenSim's upgrade only names the
+        // former, but `Component::finalizeFromProperties` gives every still-nameless component
+        // the same lower-cased type name at any version, so the outcome is the same.
+        _ => {
             let n = el.name.to_ascii_lowercase();
             el.set_attr("name", n);
         }
