@@ -33,8 +33,7 @@ OUT_DIR = "tests/reference/legacy"
 
 # Legacy models that OpenSim 4.6 refuses to load, with a fragment of the expected message.
 EXPECTED_FAILURES = {
-    "bad_parent_body_30000": "",
-
+    "bad_parent_body_30000": "could not find '../../../bodyset/humerus'",
 }
 
 
@@ -67,6 +66,9 @@ def main():
                 osim.Model(path).initSystem()
             except Exception as e:  # noqa: BLE001 - OpenSim raises RuntimeError
                 msg = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+                if EXPECTED_FAILURES[stem] not in msg:
+                    print(f"ERROR: {path} failed, but not with '{EXPECTED_FAILURES[stem]}': {msg}")
+                    bad = True
                 with open(os.path.join(OUT_DIR, stem + ".error.txt"), "w") as f:
                     f.write(msg + "\n")
                 print(f"{path}: refused by OpenSim as expected: {msg}")
