@@ -79,6 +79,9 @@ def make_wrap(w):
         o = osim.WrapTorus()
         o.set_inner_radius(w["inner_radius"])
         o.set_outer_radius(w["outer_radius"])
+    elif kind == "ellipsoid":
+        o = osim.WrapEllipsoid()
+        o.set_dimensions(osim.Vec3(*w["dimensions"]))
     else:
         raise ValueError(kind)
     o.setName(w["name"])
@@ -106,10 +109,41 @@ def run_case(case):
         wrap_objs.append(o)
     pa = osim.PathActuator()
     pa.setName("pa")
-    for k, p in enumerate(case["points"]):
-        pa.addNewPathPoint("p%d" % k, bodies[p["body"]], osim.Vec3(*p["location"]))
     m.addForce(pa)
     gp = osim.GeometryPath.safeDownCast(pa.updPath())
+    coords = [j.get_coordinates(i) for j in (m.getJointSet().get(0), m.getJointSet().get(1))
+              for i in range(6)]
+    for k, (lo, hi) in case.get("coordinate_ranges", {}).items():
+        coords[int(k)].setRangeMin(lo)
+        coords[int(k)].setRangeMax(hi)
+    for k, p in enumerate(case["points"]):
+        kind = p.get("kind", "fixed")
+        if kind == "fixed":
+            pa.addNewPathPoint("p%d" % k, bodies[p["body"]], osim.Vec3(*p["location"]))
+        elif kind == "conditional":
+            cp = osim.ConditionalPathPoint()
+            cp.setName("p%d" % k)
+            cp.setParentFrame(bodies[p["body"]])
+            cp.set_location(osim.Vec3(*p["location"]))
+            cp.setCoordinate(coords[p["coordinate"]])
+            cp.setRangeMin(p["range"][0])
+            cp.setRangeMax(p["range"][1])
+            gp.updPathPointSet().adoptAndAppend(cp)
+        elif kind == "moving":
+            mp = osim.MovingPathPoint()
+            mp.setName("p%d" % k)
+            mp.setParentFrame(bodies[p["body"]])
+            fs = [osim.LinearFunction(a, b) for a, b in p["linear"]]
+            mp.set_x_location(fs[0])
+            mp.set_y_location(fs[1])
+            mp.set_z_location(fs[2])
+            c = coords[p["coordinate"]]
+            mp.setXCoordinate(c)
+            mp.setYCoordinate(c)
+            mp.setZCoordinate(c)
+            gp.updPathPointSet().adoptAndAppend(mp)
+        else:
+            raise ValueError(kind)
     for pw in case["path_wraps"]:
         gp.addPathWrap(wrap_objs[pw["wrap_object"]])
     pws = gp.updWrapSet()
@@ -119,6 +153,8 @@ def run_case(case):
         w.set_range(1, pw["range"][1])
     s = m.initSystem()
     cs = m.getCoordinateSet()
+    case["coordinate_ranges_used"] = [[cs.get(k).getRangeMin(), cs.get(k).getRangeMax()]
+                                      for k in range(12)]
     # Coordinates: j_b1 (3 rotations, 3 translations), then j_b2.
     for k in range(12):
         cs.get(k).setValue(s, case["q"][k], False)
@@ -141,7 +177,7 @@ def run_case(case):
         p = cp.get(k)
         frame = p.getParentFrame().getName()
         body = {"ground": 0, "b1": 1, "b2": 2}[frame]
-        entry = {"body": body, "location": vec(p.getLocation(s))}
+        entry = {"body": body, "location": vec(p.getLocation(s)), "name": p.getName()}
         wp = osim.PathWrapPoint.safeDownCast(p)
         if wp is not None:
             entry["wrap_object"] = wp.getWrapObject().getName()
@@ -254,7 +290,7 @@ def sphere_cases(rng):
 
 def torus_cases(rng):
     cases = []
-    for k in range(36):
+    for k in range(72):
         rin = rng.uniform(0.003, 0.012)
         rout = rng.uniform(0.02, 0.05)
         ang, tr = random_pose(rng)
@@ -339,6 +375,165 @@ def multi_cases(rng):
     return cases
 
 
+def ground_case(rng, name, wraps, points, path_wraps=None, b1=None, extra=None):
+    """A case with wrap objects on ground (or b1) and end points given in ground; the last
+    point is carried by b2 (placed so that its local point lands there)."""
+    b1_ang, b1_org = b1 if b1 is not None else ([0.3, -0.2, 0.5], [0.0, 0.0, 0.0])
+    local2 = [0.01, -0.005, 0.002]
+    q2, _, _ = place_body(rng, points[-1]["location"], local2)
+    pts = [dict(p) for p in points]
+    pts[-1] = {"body": 2, "location": local2}
+    for n, w in enumerate(wraps):
+        w.setdefault("name", "w%d" % n)
+        w.setdefault("body", 0)
+        w.setdefault("active", True)
+        w.setdefault("xyz_body_rotation", [0.0, 0.0, 0.0])
+        w.setdefault("translation", [0.0, 0.0, 0.0])
+        w.setdefault("quadrant", "all")
+    if path_wraps is None:
+        path_wraps = [{"wrap_object": n, "method": "hybrid", "range": [-1, -1]}
+                      for n in range(len(wraps))]
+    case = {"name": name, "points": pts, "wrap_objects": wraps, "path_wraps": path_wraps,
+            "q": b1_ang + b1_org + q2, "u": random_speeds(rng) + random_speeds(rng)}
+    if extra:
+        case.update(extra)
+    return case
+
+
+def fixed(p):
+    return {"body": 0, "location": p}
+
+
+def cyl(r=0.02, length=0.1, **kw):
+    return dict(kind="cylinder", radius=r, length=length, **kw)
+
+
+def special_cylinder(rng):
+    c = []
+    c.append(ground_case(rng, "special_cyl_clear_chord", [cyl()],
+                         [fixed([-0.1, 0.05, 0.0]), fixed([0.1, 0.05, 0.0])]))
+    c.append(ground_case(rng, "special_cyl_half_round", [cyl()],
+                         [fixed([-0.1, 0.0, 0.0]), fixed([0.1, -0.0001, 0.0])]))
+    c.append(ground_case(rng, "special_cyl_helix", [cyl()],
+                         [fixed([-0.1, 0.01, -0.04]), fixed([0.1, 0.01, 0.04])]))
+    for q in ("+y", "-y", "+x", "-x"):
+        c.append(ground_case(rng, "special_cyl_inactive_side_%s" % q, [cyl(quadrant=q)],
+                             [fixed([-0.1, -0.03, 0.01]), fixed([0.1, -0.03, -0.01])]))
+        c.append(ground_case(rng, "special_cyl_crossing_%s" % q, [cyl(quadrant=q)],
+                             [fixed([-0.1, -0.01, 0.01]), fixed([0.1, 0.015, -0.01])]))
+        c.append(ground_case(rng, "special_cyl_straddle_miss_%s" % q, [cyl(quadrant=q)],
+                             [fixed([-0.03, -0.06, 0.0]), fixed([0.06, 0.04, 0.0])]))
+    c.append(ground_case(rng, "special_cyl_beyond_length", [cyl(length=0.05)],
+                         [fixed([-0.1, 0.01, 0.2]), fixed([0.1, 0.01, 0.2])]))
+    c.append(ground_case(rng, "special_cyl_end_beyond_length", [cyl(length=0.05)],
+                         [fixed([-0.1, 0.01, 0.02]), fixed([0.1, 0.0, 0.06])]))
+    for k, d in enumerate([1e-7, -1e-7, 1e-4, -1e-4]):
+        c.append(ground_case(rng, "special_cyl_near_tangent_%d" % k, [cyl()],
+                             [fixed([-0.1, 0.02 + d, 0.01]), fixed([0.1, 0.02 + d, -0.01])]))
+    c.append(ground_case(rng, "special_cyl_inside", [cyl()],
+                         [fixed([-0.1, 0.0, 0.0]), fixed([0.01, 0.0, 0.0])]))
+    c.append(ground_case(rng, "special_cyl_inactive_object", [cyl(active=False)],
+                         [fixed([-0.1, 0.0, 0.0]), fixed([0.1, 0.001, 0.0])]))
+    # Two segments over the same cylinder: via point on b1, the better segment wins.
+    c.append(ground_case(rng, "special_cyl_two_segments", [cyl(quadrant="+y")],
+                         [fixed([-0.1, -0.01, 0.0]), fixed([0.0, -0.05, 0.0]),
+                          fixed([0.1, -0.012, 0.0])]))
+    return c
+
+
+def special_sphere(rng):
+    c = []
+    sph = lambda **kw: dict(kind="sphere", radius=0.02, **kw)
+    c.append(ground_case(rng, "special_sph_clear", [sph()],
+                         [fixed([-0.1, 0.03, 0.0]), fixed([0.1, 0.03, 0.0])]))
+    c.append(ground_case(rng, "special_sph_through_centre", [sph()],
+                         [fixed([-0.1, 0.0, 0.0]), fixed([0.1, 0.0, 0.0])]))
+    c.append(ground_case(rng, "special_sph_arc", [sph()],
+                         [fixed([-0.1, 0.005, 0.001]), fixed([0.1, 0.004, -0.002])]))
+    for q in ("+y", "-y", "+z", "-z", "+x"):
+        c.append(ground_case(rng, "special_sph_quadrant_%s" % q, [sph(quadrant=q)],
+                             [fixed([-0.1, -0.005, 0.002]), fixed([0.1, -0.006, 0.001])]))
+        c.append(ground_case(rng, "special_sph_quadrant_miss_%s" % q, [sph(quadrant=q)],
+                             [fixed([-0.1, -0.03, 0.0]), fixed([0.1, -0.03, 0.0])]))
+    c.append(ground_case(rng, "special_sph_inside", [sph()],
+                         [fixed([-0.1, 0.0, 0.0]), fixed([0.005, 0.0, 0.0])]))
+    return c
+
+
+def special_torus(rng):
+    c = []
+    tor = lambda **kw: dict(kind="torus", inner_radius=0.005, outer_radius=0.03, **kw)
+    c.append(ground_case(rng, "special_tor_through_tube", [tor()],
+                         [fixed([0.0, 0.0, 0.05]), fixed([0.06, 0.0, -0.05])]))
+    c.append(ground_case(rng, "special_tor_axis", [tor()],
+                         [fixed([0.0, 0.001, 0.05]), fixed([0.002, 0.0, -0.05])]))
+    c.append(ground_case(rng, "special_tor_outside", [tor()],
+                         [fixed([0.08, 0.0, 0.05]), fixed([0.08, 0.01, -0.05])]))
+    for q in ("+x", "-x", "+y", "-y"):
+        c.append(ground_case(rng, "special_tor_quadrant_%s" % q, [tor(quadrant=q)],
+                             [fixed([0.0, 0.001, 0.05]), fixed([0.058, 0.003, -0.05])]))
+    return c
+
+
+def special_multi(rng):
+    c = []
+    far = cyl(r=0.01, translation=[0.0, 0.2, 0.0])
+    near_end = cyl(r=0.01, translation=[0.1, 0.0, 0.0], xyz_body_rotation=[1.5707963267948966, 0, 0])
+    c.append(ground_case(rng, "special_multi_order_swap", [far, near_end],
+                         [fixed([-0.1, 0.0, 0.0]), fixed([0.105, 0.0, 0.0])]))
+    three = [cyl(r=0.01, translation=[-0.05, 0.0, 0.0]),
+             dict(kind="sphere", radius=0.01, translation=[0.0, 0.012, 0.0]),
+             cyl(r=0.01, translation=[0.05, 0.0, 0.0], quadrant="-y")]
+    c.append(ground_case(rng, "special_multi_three_wraps", three,
+                         [fixed([-0.12, -0.004, 0.003]), fixed([0.12, -0.003, -0.002])]))
+    two = [cyl(r=0.012, translation=[-0.04, 0.0, 0.0]), cyl(r=0.012, translation=[0.04, 0.0, 0.0])]
+    c.append(ground_case(rng, "special_multi_same_side", two,
+                         [fixed([-0.12, 0.002, 0.01]), fixed([0.12, 0.001, -0.01])]))
+    c.append(ground_case(rng, "special_multi_same_object_twice", [cyl(r=0.012)],
+                         [fixed([-0.12, 0.002, 0.01]), fixed([0.12, 0.001, -0.01])],
+                         path_wraps=[{"wrap_object": 0, "method": "hybrid", "range": [-1, -1]},
+                                     {"wrap_object": 0, "method": "hybrid", "range": [-1, -1]}]))
+    # Conditional and moving points between two wraps; coordinate 0 (b1's first rotation)
+    # drives them; range of coordinate 0 is [-1, 1] so the moving point clamps at q = 1.3.
+    for qv in (0.2, 0.6, 1.3):
+        pts = [fixed([-0.12, 0.002, 0.01]),
+               {"kind": "conditional", "body": 1, "location": [0.0, -0.03, 0.0],
+                "coordinate": 0, "range": [-0.5, 0.5]},
+               {"kind": "moving", "body": 1, "coordinate": 0,
+                "linear": [[0.01, 0.0], [0.02, 0.03], [-0.005, 0.001]]},
+               fixed([0.12, 0.001, -0.01])]
+        ranges = [[1, 3], [2, 4]]
+        pws = [{"wrap_object": n, "method": "hybrid", "range": ranges[n]} for n in range(2)]
+        c.append(ground_case(rng, "special_multi_conditional_moving_q%.1f" % qv,
+                             [cyl(r=0.012, translation=[-0.05, 0.0, 0.0]),
+                              cyl(r=0.012, translation=[0.05, 0.0, 0.0], quadrant="+y")],
+                             pts, path_wraps=pws, b1=([qv, 0.0, 0.0], [0.0, 0.0, 0.0]),
+                             extra={"coordinate_ranges": {"0": [-1.0, 1.0]}}))
+    return c
+
+
+def multi_ellipsoid_cases(rng):
+    """Paths over an ellipsoid and a cylinder or sphere (the ellipsoid surface itself is
+    checked by tools/oracle/wrap_ellipsoid_cases.py; here the path-level passes)."""
+    c = []
+    for k in range(12):
+        dims = [rng.uniform(0.008, 0.02) for _ in range(3)]
+        ell = dict(kind="ellipsoid", dimensions=dims, translation=[-0.035, 0.0, 0.0],
+                   xyz_body_rotation=[rng.uniform(-1, 1) for _ in range(3)],
+                   quadrant=rng.choice(["all", "+y", "-y"]))
+        other = (cyl(r=rng.uniform(0.006, 0.012), translation=[0.04, 0.0, 0.0],
+                     xyz_body_rotation=[rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4), 0.0])
+                 if k % 2 == 0 else
+                 dict(kind="sphere", radius=rng.uniform(0.006, 0.012), translation=[0.04, 0.0, 0.0]))
+        wraps = [ell, other] if k % 3 else [other, ell]
+        y1 = rng.uniform(-0.008, 0.008)
+        y2 = rng.uniform(-0.008, 0.008)
+        c.append(ground_case(rng, "multi_ell_%02d" % k, wraps,
+                             [fixed([-0.11, y1, rng.uniform(-0.01, 0.01)]),
+                              fixed([0.11, y2, rng.uniform(-0.01, 0.01)])]))
+    return c
+
+
 def write(name, cases):
     out = [run_case(c) for c in cases]
     path = os.path.join(OUT, name + ".json")
@@ -352,10 +547,11 @@ def write(name, cases):
 
 def main():
     os.makedirs(OUT, exist_ok=True)
-    write("cylinder", cylinder_cases(random.Random(1)))
-    write("sphere", sphere_cases(random.Random(2)))
-    write("torus", torus_cases(random.Random(3)))
-    write("multi", multi_cases(random.Random(4)))
+    write("cylinder", cylinder_cases(random.Random(1)) + special_cylinder(random.Random(11)))
+    write("sphere", sphere_cases(random.Random(2)) + special_sphere(random.Random(12)))
+    write("torus", torus_cases(random.Random(3)) + special_torus(random.Random(13)))
+    write("multi", multi_cases(random.Random(4)) + special_multi(random.Random(14)))
+    write("multi_ellipsoid", multi_ellipsoid_cases(random.Random(5)))
 
 
 if __name__ == "__main__":

@@ -10,11 +10,24 @@
 //! failing on any real difference in the heuristics (which show up at ≥ 1e-6 m).
 
 use handsim_path::{
-    BodyVelocity, PathDefinition, PathPoint, PathWrap, PointOrigin, Quadrant, WrapMethod,
+    BodyVelocity, LocationFunction, MovingCoordinate, SharedFunction, PathDefinition, PathPoint, PathWrap, PointOrigin, Quadrant, WrapMethod,
     WrapObject, WrapSurface,
 };
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use serde_json::Value;
+use std::sync::Arc;
+
+/// OpenSim `LinearFunction` (slope, intercept), for the MovingPathPoint cases.
+struct Linear(f64, f64);
+
+impl LocationFunction for Linear {
+    fn value(&self, x: f64) -> f64 {
+        self.0 * x + self.1
+    }
+    fn derivative(&self, _x: f64) -> f64 {
+        self.0
+    }
+}
 
 const LENGTH_TOL: f64 = 1e-9;
 const POINT_TOL: f64 = 1e-9;
@@ -44,7 +57,9 @@ struct Case {
     vels: Vec<BodyVelocity>,
     length: f64,
     speed: f64,
-    path: Vec<(usize, Vector3<f64>, Option<String>)>,
+    path: Vec<(usize, Vector3<f64>, Option<String>, String)>,
+    q: Vec<f64>,
+    u: Vec<f64>,
     wrap_names: Vec<String>,
 }
 
@@ -54,13 +69,44 @@ fn load(file: &str) -> Vec<Case> {
     let doc: Value = serde_json::from_str(&text).unwrap();
     let mut out = Vec::new();
     for c in doc["cases"].as_array().unwrap() {
+        let ranges = &c["coordinate_ranges_used"];
         let points = c["points"]
             .as_array()
             .unwrap()
             .iter()
-            .map(|p| PathPoint::Fixed {
-                body: p["body"].as_u64().unwrap() as usize,
-                location: v3(&p["location"]),
+            .map(|p| {
+                let body = p["body"].as_u64().unwrap() as usize;
+                match p.get("kind").and_then(|k| k.as_str()).unwrap_or("fixed") {
+                    "fixed" => PathPoint::Fixed {
+                        body,
+                        location: v3(&p["location"]),
+                    },
+                    "conditional" => PathPoint::Conditional {
+                        body,
+                        location: v3(&p["location"]),
+                        coordinate: Some(p["coordinate"].as_u64().unwrap() as usize),
+                        range: [p["range"][0].as_f64().unwrap(), p["range"][1].as_f64().unwrap()],
+                    },
+                    "moving" => {
+                        let c = p["coordinate"].as_u64().unwrap() as usize;
+                        let f = |k: usize| {
+                            SharedFunction(Arc::new(Linear(
+                                p["linear"][k][0].as_f64().unwrap(),
+                                p["linear"][k][1].as_f64().unwrap(),
+                            )))
+                        };
+                        PathPoint::Moving {
+                            body,
+                            functions: [f(0), f(1), f(2)],
+                            coordinate: Some(MovingCoordinate {
+                                index: c,
+                                range_min: ranges[c][0].as_f64().unwrap(),
+                                range_max: ranges[c][1].as_f64().unwrap(),
+                            }),
+                        }
+                    }
+                    k => panic!("point kind {k}"),
+                }
             })
             .collect();
         let mut wrap_names = Vec::new();
@@ -147,6 +193,7 @@ fn load(file: &str) -> Vec<Case> {
                     p["body"].as_u64().unwrap() as usize,
                     v3(&p["location"]),
                     p.get("wrap_object").map(|w| w.as_str().unwrap().to_string()),
+                    p["name"].as_str().unwrap().to_string(),
                 )
             })
             .collect();
@@ -159,6 +206,8 @@ fn load(file: &str) -> Vec<Case> {
             speed: c["lengthening_speed"].as_f64().unwrap(),
             path,
             wrap_names,
+            q: c["q"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect(),
+            u: c["u"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect(),
         });
     }
     out
@@ -166,15 +215,14 @@ fn load(file: &str) -> Vec<Case> {
 
 fn check(file: &str) {
     let cases = load(file);
-    let q = vec![0.0; 12];
     let mut worst = (0.0f64, String::new());
     let mut worst_pt = (0.0f64, String::new());
     let mut worst_speed = (0.0f64, String::new());
     let mut failures = Vec::new();
     for c in &cases {
         let mut ws = c.def.workspace();
-        let length = ws.compute(&c.def, &c.poses, &q).unwrap();
-        let speed = ws.lengthening_speed(&c.def, &c.poses, &c.vels, &q, &q).unwrap();
+        let length = ws.compute(&c.def, &c.poses, &c.q).unwrap();
+        let speed = ws.lengthening_speed(&c.def, &c.poses, &c.vels, &c.q, &c.u).unwrap();
         let dl = (length - c.length).abs();
         if !(dl <= worst.0) {
             worst = (dl, c.name.clone());
@@ -199,12 +247,17 @@ fn check(file: &str) {
             ));
             continue;
         }
-        for (k, (p, (body, loc, wo))) in cur.iter().zip(&c.path).enumerate() {
+        for (k, (p, (body, loc, wo, name))) in cur.iter().zip(&c.path).enumerate() {
             let ours_wo = match p.origin {
                 PointOrigin::Wrap { path_wrap, .. } => {
                     Some(c.wrap_names[c.def.path_wraps[path_wrap].wrap_object].clone())
                 }
-                PointOrigin::Defined(_) => None,
+                PointOrigin::Defined(i) => {
+                    if *name != format!("p{i}") {
+                        failures.push(format!("{} point {k}: p{i} vs OpenSim {name}", c.name));
+                    }
+                    None
+                }
             };
             let d = (p.local - loc).norm();
             if !(d <= worst_pt.0) {
@@ -250,4 +303,32 @@ fn torus_matches_opensim() {
 #[test]
 fn multi_wrap_matches_opensim() {
     check("multi.json");
+}
+
+#[test]
+fn multi_wrap_with_ellipsoid_matches_opensim() {
+    check("multi_ellipsoid.json");
+}
+
+/// Trap: OpenSim caches each wrap point's ground position at its first use in a state, and
+/// later passes of the multi-wrap iteration move the point without refreshing that cache. The
+/// reference lengths can only be matched with that behaviour; a self-consistent path (cache
+/// emulation off) must differ by more than 1e-6 m in at least one multi-wrap case, or this
+/// emulation would be untested.
+#[test]
+fn opensim_stale_wrap_point_cache_matters() {
+    let cases = load("multi.json");
+    let mut worst = (0.0f64, String::new());
+    for c in &cases {
+        let mut def = c.def.clone();
+        def.opensim_stale_wrap_cache = false;
+        let mut ws = def.workspace();
+        let length = ws.compute(&def, &c.poses, &c.q).unwrap();
+        let d = (length - c.length).abs();
+        if d > worst.0 {
+            worst = (d, c.name.clone());
+        }
+    }
+    println!("without the stale-cache emulation: worst length difference {:.3e} m ({})", worst.0, worst.1);
+    assert!(worst.0 > 1e-6, "the stale-cache emulation is not exercised by multi.json");
 }
