@@ -2,7 +2,9 @@
 """OpenSim 4.6 oracle for handsim's WrapEllipsoid port.
 
 Run with ``${HANDSIM_PYTHON:-python3} tools/oracle/wrap_ellipsoid_cases.py`` from the
-repository root. Writes ``tests/reference/wrap/ellipsoid_cases.json``.
+repository root. Writes ``tests/reference/wrap/ellipsoid_cases.json``. Optional arguments
+``OUT SEED PLACEMENTS`` write a larger sweep elsewhere (the Rust test reads it from
+``HANDSIM_ELLIPSOID_CASES``).
 
 For every (dimensions, quadrant) configuration a tiny model is built: ground carries one
 WrapEllipsoid (seeded translation and xyz_body_rotation); two bodies hang from ground on
@@ -157,9 +159,12 @@ def build_model(name, dims, quadrant, rng):
 
 
 def main():
+    # optional: output path, seed, placements per configuration (for larger local sweeps)
     out_path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
         "tests", "reference", "wrap", "ellipsoid_cases.json")
-    rng = random.Random(20260613)
+    seed = int(sys.argv[2]) if len(sys.argv) > 2 else 20260613
+    per_config = int(sys.argv[3]) if len(sys.argv) > 3 else PLACEMENTS_PER_CONFIG
+    rng = random.Random(seed)
     cases = []
     for dname, dims in DIMENSIONS:
         for quadrant in QUADRANTS:
@@ -167,7 +172,7 @@ def main():
             ell = model.getGround().getWrapObject("ell")
             pose = ell.getTransform()
             coords = model.getCoordinateSet()
-            for n in range(PLACEMENTS_PER_CONFIG):
+            for n in range(per_config):
                 kind = KINDS[n % len(KINDS)]
                 pe1, pe2 = placement(rng, kind, dims)
                 pg = [pose.shiftFrameStationToBase(osim.Vec3(*p)) for p in (pe1, pe2)]

@@ -229,10 +229,15 @@ struct Worst {
 
 #[test]
 fn wrap_ellipsoid_matches_opensim_4_6() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../tests/reference/wrap/ellipsoid_cases.json"
-    );
+    // HANDSIM_ELLIPSOID_CASES may name a larger sweep from the same script.
+    let path = std::env::var("HANDSIM_ELLIPSOID_CASES").unwrap_or_else(|_| {
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../tests/reference/wrap/ellipsoid_cases.json"
+        )
+        .to_string()
+    });
+    let path = path.as_str();
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let doc = Parser {
         s: text.as_bytes(),

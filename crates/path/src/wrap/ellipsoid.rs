@@ -462,109 +462,163 @@ fn choose_plane_point(
 /// The fan direction: the normalised sum of the unit vectors from chord samples
 /// `x1 + (i/300)·x1x2`, i = 1..298, to their closest surface points. `seed` is what a failed
 /// closest-point search leaves in place (OpenSim reuses one output slot throughout).
+///
+/// The samples are solved [`FAN_LANES`] at a time (independent Newton iterations interleaved
+/// for instruction-level parallelism; each sample's arithmetic is exactly the scalar one), then
+/// summed in sample order.
 fn fan_point(surf: &Surface, x1: &V3, x1x2: &V3, seed: V3) -> V3 {
     let mut foot = seed;
     let mut sum = [0.0; 3];
-    for i in 1..FAN_SAMPLES - 1 {
-        let tt = i as f64 / FAN_SAMPLES as f64;
-        let sample = along(x1, tt, x1x2);
-        surf.closest_point(&sample, &mut foot, None);
-        let blade = unit_or_zero(&sub(&foot, &sample));
-        for k in 0..3 {
-            sum[k] += blade[k];
+    let mut i = 1;
+    while i < FAN_SAMPLES - 1 {
+        let n = FAN_LANES.min(FAN_SAMPLES - 1 - i);
+        let mut samples = [[0.0; 3]; FAN_LANES];
+        for (l, s) in samples.iter_mut().enumerate() {
+            // Lanes past the last sample repeat it (their results are ignored).
+            let tt = (i + l.min(n - 1)) as f64 / FAN_SAMPLES as f64;
+            *s = along(x1, tt, x1x2);
         }
+        let feet = surf.newton(&samples);
+        for l in 0..n {
+            let sample = samples[l];
+            if surf.special_axis(&sample).is_some() {
+                surf.closest_point(&sample, &mut foot, None);
+            } else if let Some(f) = feet[l] {
+                foot = f;
+            }
+            let blade = unit_or_zero(&sub(&foot, &sample));
+            for k in 0..3 {
+                sum[k] += blade[k];
+            }
+        }
+        i += n;
     }
     unit_or_zero(&sum)
 }
+
+/// Fan samples solved together by [`Surface::newton`].
+const FAN_LANES: usize = 4;
 
 impl Surface {
     /// Closest surface point to `p` (Eberly, Graphics Gems IV), written to `out`.
     ///
     /// Points within 2e-13 of a coordinate plane (or the plane `special` when given) use the
-    /// 2-D ellipse of that cross-section; if several planes qualify, the one whose two radii
-    /// sum smallest. Otherwise Newton on the 6th-degree polynomial in the Lagrange parameter
-    /// t, F(t) = P²Q²R² − a²u²Q²R² − b²v²P²R² − c²w²P²Q² (P = t + a², …), from t = 0 inside or
-    /// t = max(a)·|p| outside, until |F| < 1e-9, at most 64 steps; on failure `out` is left
-    /// unchanged (as OpenSim does).
+    /// 2-D ellipse of that cross-section (see [`Surface::special_axis`]); otherwise the 3-D
+    /// Newton iteration of [`Surface::newton`]; if that fails `out` is left unchanged (as
+    /// OpenSim does).
     fn closest_point(&self, p: &V3, out: &mut V3, special: Option<usize>) {
         let a = &self.a;
-        let axis = special.or_else(|| {
-            let mut chosen = None;
-            let mut min_sum = f64::INFINITY;
-            for i in 0..3 {
-                if near_zero(p[i]) {
-                    let mut sum = 0.0;
-                    for j in 0..3 {
-                        if j != i {
-                            sum += self.dims[j];
-                        }
-                    }
-                    if min_sum > sum {
-                        chosen = Some(i);
-                        min_sum = sum;
-                    }
-                }
-            }
-            chosen
-        });
-        match axis {
+        match special.or_else(|| self.special_axis(p)) {
             Some(0) => {
                 out[0] = p[0];
                 (out[1], out[2]) = closest_on_ellipse(a[1], a[2], p[1], p[2]);
-                return;
             }
             Some(1) => {
                 out[1] = p[1];
                 (out[2], out[0]) = closest_on_ellipse(a[2], a[0], p[2], p[0]);
-                return;
             }
             Some(2) => {
                 out[2] = p[2];
                 (out[0], out[1]) = closest_on_ellipse(a[0], a[1], p[0], p[1]);
-                return;
             }
-            _ => {}
+            _ => {
+                if let [Some(x)] = self.newton(&[*p]) {
+                    *out = x;
+                }
+            }
         }
+    }
 
-        let (u, v, w) = (p[0], p[1], p[2]);
+    /// The coordinate plane a point is within 2e-13 of (OpenSim's `EQUAL_WITHIN_ERROR`); if
+    /// several, the one whose elliptical cross-section has the smallest sum of the two radii
+    /// (first of equals).
+    fn special_axis(&self, p: &V3) -> Option<usize> {
+        let mut chosen = None;
+        let mut min_sum = f64::INFINITY;
+        for i in 0..3 {
+            if near_zero(p[i]) {
+                let mut sum = 0.0;
+                for j in 0..3 {
+                    if j != i {
+                        sum += self.dims[j];
+                    }
+                }
+                if min_sum > sum {
+                    chosen = Some(i);
+                    min_sum = sum;
+                }
+            }
+        }
+        chosen
+    }
+
+    /// General-case closest points for `N` points at once: Newton on the 6th-degree
+    /// polynomial in the Lagrange parameter t,
+    /// F(t) = P²Q²R² − a²u²Q²R² − b²v²P²R² − c²w²P²Q² (P = t + a², Q = t + b², R = t + c²),
+    /// from t = 0 inside or t = max(a)·|p| outside, until |F| < 1e-9 (then x = a²u/P, …), at
+    /// most 64 steps; `None` where it did not converge. Lanes are independent.
+    fn newton<const N: usize>(&self, pts: &[V3; N]) -> [Option<V3>; N] {
+        let a = &self.a;
         let (a2, b2, c2) = (a[0] * a[0], a[1] * a[1], a[2] * a[2]);
-        let (a2u2, b2v2, c2w2) = (a2 * (u * u), b2 * (v * v), c2 * (w * w));
-        let mut t =
-            if (u / a[0]) * (u / a[0]) + (v / a[1]) * (v / a[1]) + (w / a[2]) * (w / a[2]) < 1.0 {
+        let mut max = a[0];
+        if a[1] > max {
+            max = a[1];
+        }
+        if a[2] > max {
+            max = a[2];
+        }
+        // Per lane: weighted squares a²u², b²v², c²w² and the parameter t.
+        let mut k = [[0.0; 3]; N];
+        let mut t = [0.0; N];
+        for l in 0..N {
+            let (u, v, w) = (pts[l][0], pts[l][1], pts[l][2]);
+            k[l] = [a2 * (u * u), b2 * (v * v), c2 * (w * w)];
+            let inside =
+                (u / a[0]) * (u / a[0]) + (v / a[1]) * (v / a[1]) + (w / a[2]) * (w / a[2]) < 1.0;
+            t[l] = if inside {
                 0.0
             } else {
-                let mut max = a[0];
-                if a[1] > max {
-                    max = a[1];
-                }
-                if a[2] > max {
-                    max = a[2];
-                }
                 max * (u * u + v * v + w * w).sqrt()
             };
-        for _ in 0..64 {
-            let pp = t + a2;
-            let p2 = pp * pp;
-            let q = t + b2;
-            let q2 = q * q;
-            let r = t + c2;
-            let r2 = r * r;
-            let f = p2 * q2 * r2 - a2u2 * q2 * r2 - b2v2 * p2 * r2 - c2w2 * p2 * q2;
-            if f.abs() < 1e-09 {
-                *out = [a2 * u / pp, b2 * v / q, c2 * w / r];
-                return;
-            }
-            let pq = pp * q;
-            let pr = pp * r;
-            let qr = q * r;
-            let pqr = pp * q * r;
-            let fp = 2.0
-                * (pqr * (qr + pr + pq)
-                    - a2u2 * qr * (q + r)
-                    - b2v2 * pr * (pp + r)
-                    - c2w2 * pq * (pp + q));
-            t -= f / fp;
         }
+        let mut out = [None; N];
+        let mut open = N;
+        for _ in 0..64 {
+            for l in 0..N {
+                if out[l].is_some() {
+                    continue;
+                }
+                let [a2u2, b2v2, c2w2] = k[l];
+                let tl = t[l];
+                let pp = tl + a2;
+                let p2 = pp * pp;
+                let q = tl + b2;
+                let q2 = q * q;
+                let r = tl + c2;
+                let r2 = r * r;
+                let f = p2 * q2 * r2 - a2u2 * q2 * r2 - b2v2 * p2 * r2 - c2w2 * p2 * q2;
+                if f.abs() < 1e-09 {
+                    let p = &pts[l];
+                    out[l] = Some([a2 * p[0] / pp, b2 * p[1] / q, c2 * p[2] / r]);
+                    open -= 1;
+                    continue;
+                }
+                let pq = pp * q;
+                let pr = pp * r;
+                let qr = q * r;
+                let pqr = pp * q * r;
+                let fp = 2.0
+                    * (pqr * (qr + pr + pq)
+                        - a2u2 * qr * (q + r)
+                        - b2v2 * pr * (pp + r)
+                        - c2w2 * pq * (pp + q));
+                t[l] = tl - f / fp;
+            }
+            if open == 0 {
+                break;
+            }
+        }
+        out
     }
 }
 
