@@ -22,6 +22,20 @@
 //! OpenSim); an empty `orders` gives the value. Units are those of the data (OpenSim stores angles
 //! in radians in these functions).
 //!
+//! ```
+//! use handsim_functions::Function;
+//! // the FMM spline through (0,0), (1,1), (2,4) is x² inside ...
+//! let f = Function::simm_spline(vec![0.0, 1.0, 2.0], vec![0.0, 1.0, 4.0])?;
+//! assert!((f.value1(1.5) - 2.25).abs() < 1e-12);
+//! assert!((f.d1(1.5) - 3.0).abs() < 1e-12);
+//! // ... and its tangent line beyond the last knot (trap 4): S(3) = 4 + 1·4, S'' = 0
+//! assert!((f.value1(3.0) - 8.0).abs() < 1e-12);
+//! assert_eq!(f.d2(3.0), 0.0);
+//! // derivative components as in OpenSim: [0, 0] = d²/dx0²
+//! assert_eq!(f.derivative(&[1.5], &[0, 0]), f.d2(1.5));
+//! # Ok::<(), handsim_functions::FunctionError>(())
+//! ```
+//!
 //! # What OpenSim tolerates, and what these constructors do
 //!
 //! OpenSim validates almost nothing when it reads a function; problems surface at evaluation.
