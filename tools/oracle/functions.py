@@ -294,6 +294,10 @@ def synthetic_cases():
     gcv("gcv_m2_n20_smooth", 2, 1e-3, x20, y20, "smoothing, error variance 1e-3")
     gcv("gcv_m3_n20_smooth", 3, 1e-4, x20, y20, "smoothing, error variance 1e-4")
     gcv("gcv_m2_n20_gcv", 2, -1.0, x20, y20, "negative variance: GCV criterion")
+    gcv("gcv_m2_n20_heavy", 2, 10.0, x20, y20, "variance far above the data: p at its upper clamp")
+    gcv("gcv_m1_n20_smooth", 1, 1e-2, x20, y20, "linear smoothing spline")
+    gcv("gcv_m3_n20_gcv", 3, -1.0, x20, y20, "quintic, GCV criterion")
+    gcv("gcv_m4_n20_smooth", 4, 1e-4, x20, y20, "heptic smoothing")
 
     # MultiplierFunction
     add(

@@ -14,7 +14,7 @@ fn synthetic_cases_match_opensim() {
         return;
     };
     let cases = doc["cases"].as_array().expect("cases");
-    assert!(cases.len() >= 30, "expected the full synthetic set");
+    assert!(cases.len() >= 40, "expected the full synthetic set");
     let mut reports = Vec::new();
     let mut rejected = Vec::new();
     for case in cases {
