@@ -534,12 +534,188 @@ def multi_ellipsoid_cases(rng):
     return c
 
 
+def json_safe(x):
+    """JSON has no NaN/Infinity: write non-finite numbers as the strings "NaN", "Infinity",
+    "-Infinity" (OpenSim does return NaN lengths for some real-model postures)."""
+    if isinstance(x, float) and not math.isfinite(x):
+        return "NaN" if x != x else ("Infinity" if x > 0 else "-Infinity")
+    if isinstance(x, dict):
+        return {k: json_safe(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [json_safe(v) for v in x]
+    return x
+
+
+def shared_models_dir():
+    d = os.environ.get("HANDSIM_SHARED_MODELS", os.path.join("..", "shared", "models"))
+    return d if os.path.isdir(d) else None
+
+
+def is_identity(X):
+    R = X.R().toMat33()
+    return all(X.p().get(i) == 0.0 for i in range(3)) and all(
+        R.get(i, j) == (1.0 if i == j else 0.0) for i in range(3) for j in range(3))
+
+
+def real_model_paths(model_file, n_postures, rng):
+    """Every muscle path of a real model at random postures: the path definitions (points and
+    wrap objects expressed in their base bodies), per posture the body poses and velocities,
+    q, u, MovingPathPoint locations and dP/dq, and OpenSim's length, speed and current path."""
+    m = osim.Model(model_file)
+    s = m.initSystem()
+    bodies = [m.getGround()] + [m.getBodySet().get(i) for i in range(m.getBodySet().getSize())]
+    body_index = {b.getAbsolutePathString(): i for i, b in enumerate(bodies)}
+    cs = m.getCoordinateSet()
+    coord_index = {cs.get(i).getAbsolutePathString(): i for i in range(cs.getSize())}
+
+    def base(frame):
+        b = frame.findBaseFrame()
+        return body_index[b.getAbsolutePathString()], frame.findTransformInBaseFrame()
+
+    wrap_objects, wrap_key = [], {}
+    paths = []
+    movers = []  # (path index, point index, MovingPathPoint)
+    for f in m.getForceSet():
+        mus = osim.Muscle.safeDownCast(f)
+        if mus is None:
+            continue
+        gp = osim.GeometryPath.safeDownCast(mus.getPath())
+        pts = []
+        pps = gp.getPathPointSet()
+        for k in range(pps.getSize()):
+            p = pps.get(k)
+            bi, X = base(p.getParentFrame())
+            cls = p.getConcreteClassName()
+            if cls == "PathPoint":
+                pts.append({"kind": "fixed", "body": bi,
+                            "location": vec(X.shiftFrameStationToBase(osim.PathPoint.safeDownCast(p).get_location()))})
+            elif cls == "ConditionalPathPoint":
+                cp = osim.ConditionalPathPoint.safeDownCast(p)
+                pts.append({"kind": "conditional", "body": bi,
+                            "location": vec(X.shiftFrameStationToBase(cp.get_location())),
+                            "coordinate": coord_index[cp.getCoordinate().getAbsolutePathString()],
+                            "range": [cp.get_range(0), cp.get_range(1)]})
+            elif cls == "MovingPathPoint":
+                mp = osim.MovingPathPoint.safeDownCast(p)
+                if not is_identity(X):
+                    raise ValueError("MovingPathPoint on an offset frame")
+                c = mp.getXCoordinate()
+                pts.append({"kind": "moving", "body": bi,
+                            "coordinate": coord_index[c.getAbsolutePathString()],
+                            "range": [c.getRangeMin(), c.getRangeMax()]})
+                movers.append((len(paths), k, mp))
+            else:
+                raise ValueError(cls)
+        pws = []
+        for k in range(gp.getWrapSet().getSize()):
+            pw = gp.getWrapSet().get(k)
+            wo = pw.getWrapObject()
+            key = wo.getAbsolutePathString()
+            if key not in wrap_key:
+                bi, X = base(wo.getFrame())
+                if not is_identity(X):
+                    raise ValueError("wrap object on an offset frame: not handled here")
+                w = {"name": key, "body": bi, "translation": vec(wo.get_translation()),
+                     "xyz_body_rotation": vec(wo.get_xyz_body_rotation()),
+                     "quadrant": wo.get_quadrant(), "active": bool(wo.get_active())}
+                cls = wo.getConcreteClassName()
+                if cls == "WrapCylinder":
+                    o = osim.WrapCylinder.safeDownCast(wo)
+                    w.update(kind="cylinder", radius=o.get_radius(), length=o.get_length())
+                elif cls == "WrapSphere":
+                    o = osim.WrapSphere.safeDownCast(wo)
+                    w.update(kind="sphere", radius=o.get_radius())
+                elif cls == "WrapTorus":
+                    o = osim.WrapTorus.safeDownCast(wo)
+                    w.update(kind="torus", inner_radius=o.get_inner_radius(),
+                             outer_radius=o.get_outer_radius())
+                elif cls == "WrapEllipsoid":
+                    o = osim.WrapEllipsoid.safeDownCast(wo)
+                    w.update(kind="ellipsoid", dimensions=vec(o.get_dimensions()))
+                else:
+                    raise ValueError(cls)
+                wrap_key[key] = len(wrap_objects)
+                wrap_objects.append(w)
+            pws.append({"wrap_object": wrap_key[key], "method": pw.get_method(),
+                        "range": [pw.get_range(0), pw.get_range(1)]})
+        paths.append({"name": mus.getName(), "points": pts, "path_wraps": pws, "gp": gp})
+
+    postures = []
+    for n in range(n_postures):
+        q, u = [], []
+        for i in range(cs.getSize()):
+            c = cs.get(i)
+            v = c.getDefaultValue() if n == 0 else rng.uniform(c.getRangeMin(), c.getRangeMax())
+            c.setValue(s, v, False)
+            q.append(c.getValue(s))
+            sp = 0.0 if n == 0 else rng.uniform(-1.0, 1.0)
+            c.setSpeedValue(s, sp)
+            u.append(sp)
+        m.realizeVelocity(s)
+        poses, vels = [], []
+        for b in bodies:
+            X = b.getTransformInGround(s)
+            R = X.R().toMat33()
+            poses.append({"rotation": [[R.get(i, j) for j in range(3)] for i in range(3)],
+                          "translation": vec(X.p())})
+            V = b.getVelocityInGround(s)
+            vels.append({"angular": vec(V.get(0)), "linear": vec(V.get(1))})
+        moving = []
+        for (pi, k, mp) in movers:
+            moving.append({"path": pi, "point": k, "location": vec(mp.getLocation(s)),
+                           "d_location_dq": vec(mp.getdPointdQ(s))})
+        results = []
+        for path in paths:
+            gp = path["gp"]
+            cur = []
+            cp = gp.getCurrentPath(s)
+            for k in range(cp.getSize()):
+                p = cp.get(k)
+                bi, X = base(p.getParentFrame())
+                e = {"body": bi, "location": vec(X.shiftFrameStationToBase(p.getLocation(s))),
+                     "name": p.getName()}
+                wp = osim.PathWrapPoint.safeDownCast(p)
+                if wp is not None:
+                    e["wrap_object"] = wp.getWrapObject().getAbsolutePathString()
+                cur.append(e)
+            results.append({"length": float(gp.getLength(s)),
+                            "lengthening_speed": float(gp.getLengtheningSpeed(s)),
+                            "current_path": cur})
+        postures.append({"q": q, "u": u, "body_poses": poses, "body_velocities": vels,
+                         "moving_points": moving, "results": results})
+    for path in paths:
+        del path["gp"]
+        path["point_names"] = None
+    return {"model": os.path.basename(model_file), "wrap_objects": wrap_objects,
+            "paths": paths, "postures": postures}
+
+
+def write_models():
+    d = shared_models_dir()
+    if d is None:
+        print("SKIPPED real-model path cases: shared models not found "
+              "(set HANDSIM_SHARED_MODELS)", file=sys.stderr)
+        return
+    for name, rel, n, seed in (("arms", "arms/Hand_Wrist_Model_for_development.osim", 12, 21),
+                               ("mobl", "mobl/MOBL_ARMS_41.osim", 12, 22)):
+        doc = real_model_paths(os.path.join(d, rel), n, random.Random(seed))
+        doc["generator"] = "tools/oracle/wrap_cases.py"
+        doc["opensim"] = osim.__version__
+        path = os.path.join(OUT, "multi_models_%s.json" % name)
+        with open(path, "w") as f:
+            json.dump(json_safe(doc), f, sort_keys=True, indent=None, separators=(",", ":"),
+                      allow_nan=False)
+            f.write("\n")
+        print("%s: %d paths x %d postures" % (path, len(doc["paths"]), n), file=sys.stderr)
+
+
 def write(name, cases):
     out = [run_case(c) for c in cases]
     path = os.path.join(OUT, name + ".json")
     with open(path, "w") as f:
-        json.dump({"generator": "tools/oracle/wrap_cases.py", "opensim": osim.__version__,
-                   "cases": out}, f, sort_keys=True, indent=1)
+        json.dump(json_safe({"generator": "tools/oracle/wrap_cases.py",
+                             "opensim": osim.__version__, "cases": out}),
+                  f, sort_keys=True, indent=1, allow_nan=False)
         f.write("\n")
     wrapped = sum(1 for c in out if any("wrap_object" in p for p in c["current_path"]))
     print("%s: %d cases, %d wrapped" % (path, len(out), wrapped), file=sys.stderr)
@@ -552,6 +728,7 @@ def main():
     write("torus", torus_cases(random.Random(3)) + special_torus(random.Random(13)))
     write("multi", multi_cases(random.Random(4)) + special_multi(random.Random(14)))
     write("multi_ellipsoid", multi_ellipsoid_cases(random.Random(5)))
+    write_models()
 
 
 if __name__ == "__main__":
