@@ -7,13 +7,17 @@ use handsim_osim::{read, read_str, ErrorKind, ReadOptions};
 
 #[test]
 fn parent_body_naming_a_missing_body_is_a_located_error() {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/legacy/bad_parent_body_30000.osim");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../models/legacy/bad_parent_body_30000.osim");
     let err = read(&path, &ReadOptions::default()).expect_err("the model is broken");
     let text = err.to_string();
     assert_eq!(err.kind, ErrorKind::Upgrade, "{text}");
     // <parent_body>humerus</parent_body> is on line 20 of the file.
     assert!(text.contains(":20:"), "{text}");
-    assert!(text.contains("'humerus'") && text.contains("forearm"), "{text}");
+    assert!(
+        text.contains("'humerus'") && text.contains("forearm"),
+        "{text}"
+    );
     // OpenSim refuses the same file for the same reason.
     let oracle = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../../tests/reference/legacy/bad_parent_body_30000.error.txt");
@@ -36,7 +40,10 @@ fn joint_without_parent_body_is_a_located_error() {
 #[test]
 fn pre_2_0_documents_are_rejected_naming_the_version() {
     for (doc, v) in [
-        ("<OpenSimDocument Version=\"10600\"><Model name=\"m\"/></OpenSimDocument>", "10600"),
+        (
+            "<OpenSimDocument Version=\"10600\"><Model name=\"m\"/></OpenSimDocument>",
+            "10600",
+        ),
         ("<Model name=\"m\"/>", "10500"),
     ] {
         let err = read_str(doc, "old.osim", &ReadOptions::default()).expect_err("too old");
@@ -54,5 +61,8 @@ fn offsets_that_are_not_numbers_are_located_errors() {
                </Joint></Body></objects></BodySet></Model></OpenSimDocument>";
     let err = read_str(doc, "nan.osim", &ReadOptions::default()).expect_err("bad number");
     let text = err.to_string();
-    assert!(text.contains("nan.osim:5:") && text.contains("location_in_parent"), "{text}");
+    assert!(
+        text.contains("nan.osim:5:") && text.contains("location_in_parent"),
+        "{text}"
+    );
 }

@@ -77,11 +77,14 @@ fn align(legacy: &Model, printed: &mut Model) {
     printed.folder = legacy.folder.clone();
     for (l, p) in legacy.forces.iter().zip(printed.forces.iter_mut()) {
         if let (ForceKind::Millard2012(lm), ForceKind::Millard2012(pm)) = (&l.kind, &mut p.kind) {
-            assert_eq!(pm.active_force_length_curve.minimum_value, 0.0, "{}", l.name);
+            assert_eq!(
+                pm.active_force_length_curve.minimum_value, 0.0,
+                "{}",
+                l.name
+            );
             assert_eq!(pm.force_velocity_curve.concentric_slope_at_vmax, 0.0);
             assert_eq!(pm.force_velocity_curve.eccentric_slope_at_vmax, 0.0);
-            pm.active_force_length_curve.minimum_value =
-                lm.active_force_length_curve.minimum_value;
+            pm.active_force_length_curve.minimum_value = lm.active_force_length_curve.minimum_value;
             pm.force_velocity_curve.concentric_slope_at_vmax =
                 lm.force_velocity_curve.concentric_slope_at_vmax;
             pm.force_velocity_curve.eccentric_slope_at_vmax =

@@ -55,7 +55,11 @@ pub(crate) fn prepare(mut defaults: Element, cx: &mut Cx) -> Element {
 }
 
 /// Upgrades each default and merges it into every element of `model` of its type.
-pub(crate) fn apply(model: &mut Element, defaults: Element, cx: &mut Cx) -> Result<(), UpgradeNote> {
+pub(crate) fn apply(
+    model: &mut Element,
+    defaults: Element,
+    cx: &mut Cx,
+) -> Result<(), UpgradeNote> {
     for mut d in defaults.children {
         rename_types(&mut d);
         if d.name == "Body" {

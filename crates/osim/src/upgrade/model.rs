@@ -100,7 +100,7 @@ fn joints_out_of_bodies(model: &mut Element) -> Result<(), UpgradeNote> {
             };
             let parent_el = joint.children.remove(pi);
             let parent = parent_el.text.trim().to_string();
-            if parent != "ground" && !names.iter().any(|n| *n == parent) {
+            if parent != "ground" && !names.contains(&parent) {
                 return Err(UpgradeNote::at(
                     parent_el.pos,
                     format!(

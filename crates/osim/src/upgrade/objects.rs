@@ -164,7 +164,11 @@ fn body_inertia(el: &mut Element) -> Result<(), UpgradeNote> {
             inertia[k] = parse_vec(&e, 1)?[0];
         }
     }
-    let text = inertia.iter().map(|x| fmt_g6(*x)).collect::<Vec<_>>().join(" ");
+    let text = inertia
+        .iter()
+        .map(|x| fmt_g6(*x))
+        .collect::<Vec<_>>()
+        .join(" ");
     let pos = el.pos;
     el.children.push(Element::with_text("inertia", text, pos));
     Ok(())
@@ -489,9 +493,8 @@ fn muscle(el: &mut Element, cx: &mut Cx) {
     }
     if v < 30513 {
         let numerically = |e: &Element, target: f64| {
-            parse_f64(&e.text).is_some_and(|x| {
-                (x - target).abs() <= 1e-14 * x.abs().max(target.abs()).max(1.0)
-            })
+            parse_f64(&e.text)
+                .is_some_and(|x| (x - target).abs() <= 1e-14 * x.abs().max(target.abs()).max(1.0))
         };
         if let Some(i) = child_index(el, "min_control") {
             if numerically(&el.children[i], 0.0) {

@@ -20,14 +20,18 @@ pub(crate) fn fmt_g6(v: f64) -> String {
         return if v < 0.0 { "-Inf".into() } else { "Inf".into() };
     }
     if v == 0.0 {
-        return if v.is_sign_negative() { "-0".into() } else { "0".into() };
+        return if v.is_sign_negative() {
+            "-0".into()
+        } else {
+            "0".into()
+        };
     }
     const P: i32 = 6;
     // Scientific form with P significant digits tells us the decimal exponent after rounding.
     let sci = format!("{:.*e}", (P - 1) as usize, v);
     let (mantissa, exp) = sci.split_once('e').expect("`{:e}` output has an exponent");
     let x: i32 = exp.parse().expect("`{:e}` exponent is an integer");
-    if x < -4 || x >= P {
+    if !(-4..P).contains(&x) {
         let m = trim_fraction(mantissa);
         let sign = if x < 0 { '-' } else { '+' };
         format!("{m}e{sign}{:02}", x.abs())
@@ -73,10 +77,7 @@ pub(crate) fn parse_vec(el: &Element, n: usize) -> Result<Vec<f64>, UpgradeNote>
     if parts.len() != n {
         return Err(bad());
     }
-    parts
-        .iter()
-        .map(|p| parse_f64(p).ok_or_else(bad))
-        .collect()
+    parts.iter().map(|p| parse_f64(p).ok_or_else(bad)).collect()
 }
 
 /// Parses a boolean as SimTK does (`true`/`false` in any case, or `1`/`0`); `None` otherwise.
@@ -149,7 +150,10 @@ pub(crate) fn add_offset_frame(
         .push(Element::with_text("translation", v3(translation), pos));
     f.children
         .push(Element::with_text("orientation", v3(orientation), pos));
-    el.child_mut("frames").expect("just ensured").children.push(f);
+    el.child_mut("frames")
+        .expect("just ensured")
+        .children
+        .push(f);
 }
 
 /// The connectee path OpenSim 3.x→4.0 conversions give a body named `name`
@@ -184,7 +188,8 @@ pub(crate) const JOINT_TYPES: &[&str] = &[
 ];
 
 /// Path point types (after the 3.x type renames).
-pub(crate) const PATH_POINT_TYPES: &[&str] = &["PathPoint", "ConditionalPathPoint", "MovingPathPoint"];
+pub(crate) const PATH_POINT_TYPES: &[&str] =
+    &["PathPoint", "ConditionalPathPoint", "MovingPathPoint"];
 
 /// Contact geometry types.
 pub(crate) const CONTACT_GEOMETRY_TYPES: &[&str] = &[
@@ -236,7 +241,10 @@ pub(crate) const TYPE_RENAMES: &[(&str, &str)] = &[
 
 /// The current name of type `tag` (identity when not renamed).
 pub(crate) fn renamed_type(tag: &str) -> Option<&'static str> {
-    TYPE_RENAMES.iter().find(|(o, _)| *o == tag).map(|(_, n)| *n)
+    TYPE_RENAMES
+        .iter()
+        .find(|(o, _)| *o == tag)
+        .map(|(_, n)| *n)
 }
 
 /// A muscle type (`Muscle` subclass).
@@ -332,7 +340,7 @@ mod tests {
             (0.0001, "0.0001"),
             (0.00001, "1e-05"),
             (0.000012345678, "1.23457e-05"),
-            (3.14159265358979, "3.14159"),
+            (1.234565432, "1.23457"),
             (-2.5e-7, "-2.5e-07"),
             (100.0, "100"),
             (0.1, "0.1"),
