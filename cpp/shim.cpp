@@ -473,4 +473,15 @@ void jacobian_transpose(const SimbodySystem& sys, const SimbodyState& st,
     for (int i = 0; i < g.size(); ++i) out[i] = g[i];
 }
 
+void mass_matrix(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    const int nu = st.impl->state.getNU();
+    need_len(out.size(), static_cast<std::size_t>(nu) * nu, "mass matrix buffer");
+    at_stage(st.impl->state, SimTK::Stage::Position, "mass_matrix");
+    SimTK::Matrix M;
+    S.matter.calcM(st.impl->state, M);
+    for (int i = 0; i < nu; ++i)
+        for (int j = 0; j < nu; ++j) out[static_cast<std::size_t>(i) * nu + j] = M(i, j);
+}
+
 }  // namespace handsim

@@ -147,4 +147,7 @@ double assemble(const SimbodySystem& sys, SimbodyState& st, double accuracy,
 void jacobian_transpose(const SimbodySystem& sys, const SimbodyState& st,
                         rust::Slice<const double> body_forces, rust::Slice<double> out);
 
+// Mass matrix M (nu × nu, row-major) of the whole system. Needs Stage::Position.
+void mass_matrix(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out);
+
 }  // namespace handsim

@@ -107,10 +107,8 @@ pub(crate) mod ffi {
         ) -> Result<bool>;
         fn body_transforms(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
         fn body_velocities(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
-        fn project_q(sys: &SimbodySystem, st: Pin<&mut SimbodyState>, accuracy: f64)
-            -> Result<()>;
-        fn project_u(sys: &SimbodySystem, st: Pin<&mut SimbodyState>, accuracy: f64)
-            -> Result<()>;
+        fn project_q(sys: &SimbodySystem, st: Pin<&mut SimbodyState>, accuracy: f64) -> Result<()>;
+        fn project_u(sys: &SimbodySystem, st: Pin<&mut SimbodyState>, accuracy: f64) -> Result<()>;
         #[allow(clippy::too_many_arguments)]
         fn assemble(
             sys: &SimbodySystem,
@@ -134,6 +132,7 @@ pub(crate) mod ffi {
             body_forces: &[f64],
             out: &mut [f64],
         ) -> Result<()>;
+        fn mass_matrix(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
     }
 }
 

@@ -257,7 +257,14 @@ pub fn shift_inertia_to_origin(inertia_com: [f64; 6], mass: f64, c: [f64; 3]) ->
     let mp = [mass * c[0], mass * c[1], mass * c[2]];
     let (mxx, myy, mzz) = (mp[0] * c[0], mp[1] * c[1], mp[2] * c[2]);
     let (nmx, nmy) = (-mp[0], -mp[1]);
-    let point = [myy + mzz, mxx + mzz, mxx + myy, nmx * c[1], nmx * c[2], nmy * c[2]];
+    let point = [
+        myy + mzz,
+        mxx + mzz,
+        mxx + myy,
+        nmx * c[1],
+        nmx * c[2],
+        nmy * c[2],
+    ];
     let mut out = inertia_com;
     for (o, p) in out.iter_mut().zip(point) {
         *o += p;

@@ -125,7 +125,12 @@ pub(crate) fn table_value(t: &FunctionTable, index: usize, x: &[f64]) -> f64 {
 
 /// Callback: partial derivative of function `index` (see [`AxisFunction::derivative`]); NaN on
 /// panic, bad index or negative component.
-pub(crate) fn table_derivative(t: &FunctionTable, index: usize, components: &[i32], x: &[f64]) -> f64 {
+pub(crate) fn table_derivative(
+    t: &FunctionTable,
+    index: usize,
+    components: &[i32],
+    x: &[f64],
+) -> f64 {
     let Some(f) = t.functions.get(index) else {
         return f64::NAN;
     };

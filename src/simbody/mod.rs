@@ -20,12 +20,11 @@ pub use description::{
 };
 pub use error::SimbodyError;
 pub use functions::{
-    AxisFunction, ConstantFunction, CouplerResidual, FunctionTable, LinearFunction,
-    SharedFunction,
+    AxisFunction, ConstantFunction, CouplerResidual, FunctionTable, LinearFunction, SharedFunction,
 };
 pub use system::{
     add_point_force, body_xyz_rotation, pose, AssemblySpec, MobilityRange, RestrictedCoordinate,
-    State, Stage, System, TrackedCoordinate,
+    Stage, State, System, TrackedCoordinate,
 };
 
 /// The version of the Simbody library handsim is linked against, e.g. `"3.7.0"`.

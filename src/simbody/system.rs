@@ -148,7 +148,9 @@ impl Clone for State {
 
 impl State {
     fn raw_ref(&self) -> &ffi::SimbodyState {
-        self.raw.as_ref().expect("State always holds a Simbody state")
+        self.raw
+            .as_ref()
+            .expect("State always holds a Simbody state")
     }
     fn raw_mut(&mut self) -> std::pin::Pin<&mut ffi::SimbodyState> {
         self.raw.pin_mut()
@@ -282,12 +284,22 @@ impl System {
                     "{what}: mass properties or joint frames are not finite"
                 )));
             }
+            if b.mass < 0.0 {
+                return Err(SimbodyError::new(format!(
+                    "{what}: mass {} kg is negative",
+                    b.mass
+                )));
+            }
             let inertia = shift_inertia_to_origin(b.inertia, b.mass, b.mass_center);
             let mut axes = [0.0; 18];
             let mut counts = [0u32; 6];
             let mut coords: Vec<i32> = vec![];
             let mut nmob = 0i32;
-            if let Mobilizer::FunctionBased { nmobilities, axes: ax } = &b.mobilizer {
+            if let Mobilizer::FunctionBased {
+                nmobilities,
+                axes: ax,
+            } = &b.mobilizer
+            {
                 if !(1..=6).contains(nmobilities) {
                     return Err(SimbodyError::new(format!(
                         "{what}: a FunctionBased mobilizer needs 1 to 6 mobilities, got {nmobilities}"
@@ -344,7 +356,13 @@ impl System {
                         bodies.push(b);
                         qs.push(q);
                     }
-                    ffi::system_add_coupler(raw.pin_mut(), &bodies, &qs, constraint_fns[i], c.enabled)
+                    ffi::system_add_coupler(
+                        raw.pin_mut(),
+                        &bodies,
+                        &qs,
+                        constraint_fns[i],
+                        c.enabled,
+                    )
                 }
                 ConstraintKind::Weld {
                     body1,
@@ -398,6 +416,7 @@ impl System {
             })
             .collect();
         let nconstraints = ffi::system_num_constraints(sys);
+        debug_assert_eq!(ffi::system_num_bodies(sys), nb + 1);
         Ok(System {
             raw,
             _table: table,
@@ -409,7 +428,9 @@ impl System {
     }
 
     fn sys(&self) -> &ffi::SimbodySystem {
-        self.raw.as_ref().expect("System always holds a Simbody system")
+        self.raw
+            .as_ref()
+            .expect("System always holds a Simbody system")
     }
 
     fn id(&self) -> usize {
@@ -585,6 +606,13 @@ impl System {
         self.check(st)?;
         ffi::jacobian_transpose(self.sys(), st.raw_ref(), body_forces, out)
             .context("multiplyBySystemJacobianTranspose")
+    }
+
+    /// The system mass matrix M (nu × nu, row-major, kg·m² / kg mixed by coordinate type) at
+    /// the configuration of `st`. Needs Stage::Position.
+    pub fn mass_matrix(&self, st: &State, out: &mut [f64]) -> Result<(), SimbodyError> {
+        self.check(st)?;
+        ffi::mass_matrix(self.sys(), st.raw_ref(), out).context("calcM")
     }
 
     /// OpenSim's moment-arm coupling vector c for coordinate `c` (`MomentArmSolver`, §5.4):
