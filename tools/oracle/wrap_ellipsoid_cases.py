@@ -2,7 +2,10 @@
 """OpenSim 4.6 oracle for handsim's WrapEllipsoid port.
 
 Run with ``${HANDSIM_PYTHON:-python3} tools/oracle/wrap_ellipsoid_cases.py`` from the
-repository root. Writes ``tests/reference/wrap/ellipsoid_cases.json``. Optional arguments
+repository root. Writes ``tests/reference/wrap/ellipsoid_cases.json`` (synthetic models) and
+``tests/reference/wrap/ellipsoid_models.json`` (the real ARMS and MoBL muscles' ellipsoid wraps
+at seeded poses; models from ``HANDSIM_SHARED_MODELS``, default ``../shared/models``; skipped
+with a message if absent). Optional arguments
 ``OUT SEED PLACEMENTS`` write a larger sweep elsewhere (the Rust test reads it from
 ``HANDSIM_ELLIPSOID_CASES``).
 
@@ -121,7 +124,9 @@ KINDS = ["through", "through", "through", "through", "graze", "graze", "graze",
          "graze"]
 
 
-def build_model(name, dims, quadrant, rng):
+def build_model(name, dims, quadrant, trans, rot):
+    """Ground carrying the ellipsoid (pose trans, rot), two free bodies, one PathActuator per
+    method from body A's origin to body B's origin over the ellipsoid."""
     model = osim.Model()
     model.setName("ell_" + name)
     model.setGravity(osim.Vec3(0, 0, 0))
@@ -129,9 +134,6 @@ def build_model(name, dims, quadrant, rng):
     ell = osim.WrapEllipsoid()
     ell.setName("ell")
     ell.set_dimensions(osim.Vec3(*dims))
-    amax = max(dims)
-    trans = [rng.uniform(-0.5, 0.5) * amax for _ in range(3)]
-    rot = [rng.uniform(-math.pi, math.pi) for _ in range(3)]
     ell.set_translation(osim.Vec3(*trans))
     ell.set_xyz_body_rotation(osim.Vec3(*rot))
     ell.set_quadrant(quadrant)
@@ -155,7 +157,76 @@ def build_model(name, dims, quadrant, rng):
         path.updWrapSet().get(0).set_method(method)
         acts.append(act)
     state = model.initSystem()
-    return model, state, acts, trans, rot
+    return model, state, acts
+
+
+def evaluate(model, state, acts, pe1, pe2):
+    """Places the two end points (ellipsoid frame) and returns, per method, OpenSim's results:
+    (method, end points as wrapPathSegment sees them, length, wrap points, surface length)."""
+    ell = model.getGround().getWrapObject("ell")
+    pose = ell.getTransform()
+    coords = model.getCoordinateSet()
+    pg = [pose.shiftFrameStationToBase(osim.Vec3(*p)) for p in (pe1, pe2)]
+    for bname, g in zip(("A", "B"), pg):
+        for k in range(3):
+            coords.get("j%s_coord_%d" % (bname, k + 3)).setValue(state, g[k], False)
+    model.realizePosition(state)
+    # end points as OpenSim's wrapPathSegment sees them
+    pw = [pose.shiftBaseStationToFrame(g) for g in pg]
+    out = []
+    for method, act in zip(METHODS, acts):
+        path = act.getGeometryPath()
+        length = act.getLength(state)
+        cur = path.getCurrentPath(state)
+        wraps = []
+        wrap_len = None
+        for i in range(cur.getSize()):
+            wp = osim.PathWrapPoint.safeDownCast(cur.get(i))
+            if wp is not None:
+                wraps.append(vec(pose.shiftBaseStationToFrame(wp.getLocation(state))))
+                if len(wraps) == 2:
+                    wrap_len = wp.getWrapLength(state)
+        out.append((method, pw, length, wraps, wrap_len))
+    return out
+
+
+def record(config, dims, quadrant, kind, trans, rot, result):
+    method, pw, length, wraps, wrap_len = result
+    case = {
+        "config": config,
+        "dimensions": [fmt(x) for x in dims],
+        "quadrant": quadrant,
+        "method": method,
+        "kind": kind,
+        "translation": [fmt(x) for x in trans],
+        "xyz_body_rotation": [fmt(x) for x in rot],
+        "p1": vec(pw[0]),
+        "p2": vec(pw[1]),
+        "length": fmt(length),
+        "wrapped": len(wraps) == 2,
+    }
+    if len(wraps) == 2:
+        case["r1"] = wraps[0]
+        case["r2"] = wraps[1]
+        case["wrap_length"] = fmt(wrap_len)
+    return case
+
+
+def write_cases(out_path, cases):
+    """One case per line: small diffs, modest size."""
+    os.makedirs(os.path.dirname(out_path), exist_ok=True)
+    with open(out_path, "w") as f:
+        head = {
+            "generator": "tools/oracle/wrap_ellipsoid_cases.py",
+            "opensim_version": osim.__version__,
+            "units": "metres; p1, p2, r1, r2 in the ellipsoid's own frame",
+        }
+        f.write(json.dumps(head, sort_keys=True)[:-1] + ', "cases": [\n')
+        for i, c in enumerate(cases):
+            sep = ",\n" if i + 1 < len(cases) else "\n"
+            f.write(json.dumps(c, sort_keys=True, separators=(",", ":")) + sep)
+        f.write("]}\n")
+    print("wrote %d cases to %s" % (len(cases), out_path))
 
 
 def main():
@@ -168,69 +239,106 @@ def main():
     cases = []
     for dname, dims in DIMENSIONS:
         for quadrant in QUADRANTS:
-            model, state, acts, trans, rot = build_model(dname, dims, quadrant, rng)
-            ell = model.getGround().getWrapObject("ell")
-            pose = ell.getTransform()
-            coords = model.getCoordinateSet()
+            amax = max(dims)
+            trans = [rng.uniform(-0.5, 0.5) * amax for _ in range(3)]
+            rot = [rng.uniform(-math.pi, math.pi) for _ in range(3)]
+            model, state, acts = build_model(dname, dims, quadrant, trans, rot)
             for n in range(per_config):
                 kind = KINDS[n % len(KINDS)]
                 pe1, pe2 = placement(rng, kind, dims)
-                pg = [pose.shiftFrameStationToBase(osim.Vec3(*p)) for p in (pe1, pe2)]
-                for bname, g in zip(("A", "B"), pg):
-                    for k, ax in enumerate(("tx", "ty", "tz")):
-                        coords.get("j%s_coord_%d" % (bname, k + 3)).setValue(
-                            state, g[k], False)
-                model.realizePosition(state)
-                # end points as OpenSim's wrapPathSegment sees them
-                pw = [pose.shiftBaseStationToFrame(g) for g in pg]
-                for method, act in zip(METHODS, acts):
-                    path = act.getGeometryPath()
-                    length = act.getLength(state)
-                    cur = path.getCurrentPath(state)
-                    wraps = []
-                    wrap_len = None
-                    for i in range(cur.getSize()):
-                        wp = osim.PathWrapPoint.safeDownCast(cur.get(i))
-                        if wp is not None:
-                            loc = wp.getLocation(state)
-                            wraps.append(vec(pose.shiftBaseStationToFrame(loc)))
-                            if len(wraps) == 2:
-                                wrap_len = wp.getWrapLength(state)
-                    case = {
-                        "config": dname,
-                        "dimensions": [fmt(x) for x in dims],
-                        "quadrant": quadrant,
-                        "method": method,
-                        "kind": kind,
-                        "translation": [fmt(x) for x in trans],
-                        "xyz_body_rotation": [fmt(x) for x in rot],
-                        "p1": vec(pw[0]),
-                        "p2": vec(pw[1]),
-                        "length": fmt(length),
-                        "wrapped": len(wraps) == 2,
-                    }
-                    if len(wraps) == 2:
-                        case["r1"] = wraps[0]
-                        case["r2"] = wraps[1]
-                        case["wrap_length"] = fmt(wrap_len)
-                    cases.append(case)
-    doc = {
-        "generator": "tools/oracle/wrap_ellipsoid_cases.py",
-        "opensim_version": osim.__version__,
-        "units": "metres; p1, p2, r1, r2 in the ellipsoid's own frame",
-        "cases": cases,
-    }
-    os.makedirs(os.path.dirname(out_path), exist_ok=True)
-    # one case per line: small diffs, modest size
-    with open(out_path, "w") as f:
-        head = {k: v for k, v in doc.items() if k != "cases"}
-        f.write(json.dumps(head, sort_keys=True)[:-1] + ', "cases": [\n')
-        for i, c in enumerate(cases):
-            sep = ",\n" if i + 1 < len(cases) else "\n"
-            f.write(json.dumps(c, sort_keys=True, separators=(",", ":")) + sep)
-        f.write("]}\n")
-    print("wrote %d cases to %s" % (len(cases), out_path))
+                for result in evaluate(model, state, acts, pe1, pe2):
+                    cases.append(record(dname, dims, quadrant, kind, trans, rot, result))
+    write_cases(out_path, cases)
+
+
+MODEL_FILES = [
+    ("ARMS", os.path.join("arms", "Hand_Wrist_Model_for_development.osim")),
+    ("MoBL", os.path.join("mobl", "MOBL_ARMS_41.osim")),
+]
+POSES_PER_MODEL = 40
+SEGMENTS_PER_OBJECT = 40
+
+
+def model_cases(out_path):
+    """Realistic segments: the real ARMS and MoBL muscles over their WrapEllipsoids.
+
+    At seeded random poses (coordinates uniform in their ranges, constraints not enforced), every
+    consecutive pair of ordinary (non-wrap) points of a muscle that has a PathWrap over a
+    WrapEllipsoid is expressed in that ellipsoid's frame (the SimTK calls wrapPathSegment uses);
+    segments passing within 1.3 max semi-axes of the centre are kept (at most SEGMENTS_PER_OBJECT
+    per object). Each is then evaluated, for all three methods, in a tiny model holding a copy
+    of that ellipsoid (dimensions, quadrant) at the identity pose, like the synthetic cases.
+    """
+    root = os.environ.get("HANDSIM_SHARED_MODELS", os.path.join("..", "shared", "models"))
+    rng = random.Random(4242)
+    groups = {}  # (model, object) -> (dims, quadrant, [(muscle, pose, p1, p2)])
+    for mname, rel in MODEL_FILES:
+        fpath = os.path.join(root, rel)
+        if not os.path.exists(fpath):
+            print("SKIPPED: %s not found (set HANDSIM_SHARED_MODELS)" % fpath)
+            return
+        model = osim.Model(fpath)
+        state = model.initSystem()
+        coords = model.getCoordinateSet()
+        muscles = model.getMuscles()
+        for pose in range(POSES_PER_MODEL):
+            for i in range(coords.getSize()):
+                c = coords.get(i)
+                if c.getDefaultLocked():
+                    continue
+                lo, hi = c.getRangeMin(), c.getRangeMax()
+                c.setValue(state, lo + (hi - lo) * rng.random(), False)
+            model.realizePosition(state)
+            for k in range(muscles.getSize()):
+                mus = muscles.get(k)
+                path = mus.getGeometryPath()
+                wset = path.getWrapSet()
+                cur = path.getCurrentPath(state)
+                pts = [cur.get(i) for i in range(cur.getSize())
+                       if osim.PathWrapPoint.safeDownCast(cur.get(i)) is None]
+                for j in range(wset.getSize()):
+                    ell = osim.WrapEllipsoid.safeDownCast(wset.get(j).getWrapObject())
+                    if ell is None:
+                        continue
+                    key = (mname, ell.getName())
+                    d = ell.get_dimensions()
+                    dims = (d[0], d[1], d[2])
+                    if key not in groups:
+                        groups[key] = (dims, ell.get_quadrant(), [])
+                    segs = groups[key][2]
+                    pose_t = ell.getTransform()
+                    frame = ell.getFrame()
+                    ends = []
+                    for pt in pts:
+                        g = pt.getParentFrame().findStationLocationInAnotherFrame(
+                            state, pt.getLocation(state), frame)
+                        e = pose_t.shiftBaseStationToFrame(g)
+                        ends.append([e[0], e[1], e[2]])
+                    for a_, b_ in zip(ends[:-1], ends[1:]):
+                        if len(segs) >= SEGMENTS_PER_OBJECT:
+                            break
+                        if segment_distance(a_, b_) < 1.3 * max(dims):
+                            segs.append((mus.getName(), pose, a_, b_))
+    cases = []
+    for (mname, oname), (dims, quadrant, segs) in sorted(groups.items()):
+        model, state, acts = build_model(oname, dims, quadrant, (0, 0, 0), (0, 0, 0))
+        for muscle, pose, p1, p2 in segs:
+            for result in evaluate(model, state, acts, p1, p2):
+                cases.append(record("%s:%s" % (mname, oname), dims, quadrant,
+                                    "%s@pose%d" % (muscle, pose), (0, 0, 0), (0, 0, 0),
+                                    result))
+    write_cases(out_path, cases)
+
+
+def segment_distance(p, q):
+    """Distance from the origin to the segment p-q."""
+    d = [q[i] - p[i] for i in range(3)]
+    dd = sum(c * c for c in d)
+    t = 0.0 if dd == 0 else max(0.0, min(1.0, -sum(p[i] * d[i] for i in range(3)) / dd))
+    return math.sqrt(sum((p[i] + t * d[i]) ** 2 for i in range(3)))
 
 
 if __name__ == "__main__":
     main()
+    if len(sys.argv) <= 1:
+        model_cases(os.path.join("tests", "reference", "wrap", "ellipsoid_models.json"))

@@ -1,9 +1,10 @@
 //! Conformance of `wrap_ellipsoid` with OpenSim 4.6 (`WrapEllipsoid::wrapLine`).
 //!
-//! Reference: `tests/reference/wrap/ellipsoid_cases.json`, written by
-//! `tools/oracle/wrap_ellipsoid_cases.py` (tiny OpenSim models: an ellipsoid on ground with a
-//! seeded pose, a PathActuator per method between two free bodies, realistic ARMS/MoBL
-//! dimensions, all quadrants, seeded point placements). For each case OpenSim gives the total
+//! References, written by `tools/oracle/wrap_ellipsoid_cases.py` (tiny OpenSim models: an
+//! ellipsoid on ground, a PathActuator per method between two free bodies):
+//! `tests/reference/wrap/ellipsoid_cases.json` (seeded ellipsoid poses, ARMS/MoBL dimensions,
+//! all quadrants, seeded point placements) and `tests/reference/wrap/ellipsoid_models.json`
+//! (segments of the real ARMS and MoBL muscles near their ellipsoids, at seeded poses). For each case OpenSim gives the total
 //! path length L and, when it wrapped, the two PathWrapPoints (converted to the ellipsoid
 //! frame) and the stored surface length.
 //!
@@ -195,15 +196,16 @@ impl Json {
     }
 }
 
+/// OpenSim's quadrant spellings (`WrapObject::extendFinalizeFromProperties`).
 fn quadrant(s: &str) -> Quadrant {
     match s {
-        "+x" => Quadrant::Positive(0),
-        "+y" => Quadrant::Positive(1),
-        "+z" => Quadrant::Positive(2),
-        "-x" => Quadrant::Negative(0),
-        "-y" => Quadrant::Negative(1),
-        "-z" => Quadrant::Negative(2),
-        "all" => Quadrant::All,
+        "x" | "+x" | "X" | "+X" => Quadrant::Positive(0),
+        "y" | "+y" | "Y" | "+Y" => Quadrant::Positive(1),
+        "z" | "+z" | "Z" | "+Z" => Quadrant::Positive(2),
+        "-x" | "-X" => Quadrant::Negative(0),
+        "-y" | "-Y" => Quadrant::Negative(1),
+        "-z" | "-Z" => Quadrant::Negative(2),
+        "all" | "ALL" | "All" | "Unassigned" => Quadrant::All,
         other => panic!("unknown quadrant {other}"),
     }
 }
@@ -217,6 +219,24 @@ fn method(s: &str) -> WrapMethod {
     }
 }
 
+/// The `cases` array of a reference file.
+fn load_cases(path: &str) -> Vec<Json> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let doc = Parser {
+        s: text.as_bytes(),
+        i: 0,
+    }
+    .value()
+    .unwrap_or_else(|e| panic!("{path}: {e}"));
+    match doc {
+        Json::Obj(mut m) => match m.remove("cases") {
+            Some(Json::Arr(cases)) => cases,
+            _ => panic!("{path}: no cases array"),
+        },
+        _ => panic!("{path}: not an object"),
+    }
+}
+
 #[derive(Default)]
 struct Worst {
     n: usize,
@@ -227,28 +247,15 @@ struct Worst {
     nan_both: usize,
 }
 
-#[test]
-fn wrap_ellipsoid_matches_opensim_4_6() {
-    // HANDSIM_ELLIPSOID_CASES may name a larger sweep from the same script.
-    let path = std::env::var("HANDSIM_ELLIPSOID_CASES").unwrap_or_else(|_| {
-        concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../tests/reference/wrap/ellipsoid_cases.json"
-        )
-        .to_string()
-    });
-    let path = path.as_str();
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let doc = Parser {
-        s: text.as_bytes(),
-        i: 0,
-    }
-    .value()
-    .unwrap_or_else(|e| panic!("{path}: {e}"));
-    let Some(Json::Arr(cases)) = doc.get("cases") else {
-        panic!("{path}: no cases array");
-    };
-    assert!(cases.len() > 1000, "too few cases: {}", cases.len());
+/// Runs every case of a reference file, prints the worst errors per group (`group` names a
+/// case's row in the table) and fails on any case out of tolerance.
+fn check_cases(path: &str, min_cases: usize, group: impl Fn(&Json) -> (String, String)) {
+    let cases = load_cases(path);
+    assert!(
+        cases.len() >= min_cases,
+        "{path}: too few cases: {}",
+        cases.len()
+    );
 
     let mut table: BTreeMap<(String, String), Worst> = BTreeMap::new();
     let mut failures = Vec::new();
@@ -263,7 +270,7 @@ fn wrap_ellipsoid_matches_opensim_4_6() {
             &p2,
         );
         let l_ref = c.num("length");
-        let key = (c.text("method").to_string(), c.text("quadrant").to_string());
+        let key = group(c);
         let w = table.entry(key).or_default();
         w.n += 1;
         let label = format!(
@@ -316,14 +323,15 @@ fn wrap_ellipsoid_matches_opensim_4_6() {
         }
     }
 
+    println!("{path}:");
     println!(
-        "{:<9} {:<4} {:>5} {:>5} {:>4} {:>11} {:>11} {:>11}",
-        "method", "quad", "cases", "wraps", "NaN", "max|dL| m", "max|dr| m", "max|ds| m"
+        "{:<24} {:<9} {:>5} {:>5} {:>4} {:>11} {:>11} {:>11}",
+        "group", "", "cases", "wraps", "NaN", "max|dL| m", "max|dr| m", "max|ds| m"
     );
     let mut overall = Worst::default();
     for ((m, q), w) in &table {
         println!(
-            "{m:<9} {q:<4} {:>5} {:>5} {:>4} {:>11.3e} {:>11.3e} {:>11.3e}",
+            "{m:<24} {q:<9} {:>5} {:>5} {:>4} {:>11.3e} {:>11.3e} {:>11.3e}",
             w.n, w.wraps, w.nan_both, w.length, w.point, w.surface
         );
         overall.nan_both += w.nan_both;
@@ -334,7 +342,7 @@ fn wrap_ellipsoid_matches_opensim_4_6() {
         overall.surface = overall.surface.max(w.surface);
     }
     println!(
-        "{:<14} {:>5} {:>5} {:>4} {:>11.3e} {:>11.3e} {:>11.3e}",
+        "{:<34} {:>5} {:>5} {:>4} {:>11.3e} {:>11.3e} {:>11.3e}",
         "all",
         overall.n,
         overall.wraps,
@@ -350,4 +358,36 @@ fn wrap_ellipsoid_matches_opensim_4_6() {
         cases.len(),
         failures.join("\n")
     );
+}
+
+/// Synthetic models: seeded ellipsoid poses, ARMS/MoBL-like dimensions, every quadrant and
+/// method, seeded placements (`tests/reference/wrap/ellipsoid_cases.json`). The table is per
+/// method and quadrant.
+#[test]
+fn wrap_ellipsoid_matches_opensim_4_6() {
+    // HANDSIM_ELLIPSOID_CASES may name a larger sweep from the same script.
+    let path = std::env::var("HANDSIM_ELLIPSOID_CASES").unwrap_or_else(|_| {
+        concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../tests/reference/wrap/ellipsoid_cases.json"
+        )
+        .to_string()
+    });
+    check_cases(&path, 1000, |c| {
+        (c.text("method").to_string(), c.text("quadrant").to_string())
+    });
+}
+
+/// Realistic segments: the real ARMS and MoBL muscles' segments near their WrapEllipsoids at
+/// seeded poses, each evaluated by OpenSim over a copy of that ellipsoid
+/// (`tests/reference/wrap/ellipsoid_models.json`). The table is per model object and method.
+#[test]
+fn wrap_ellipsoid_matches_opensim_on_arms_and_mobl_segments() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/reference/wrap/ellipsoid_models.json"
+    );
+    check_cases(path, 1000, |c| {
+        (c.text("config").to_string(), c.text("method").to_string())
+    });
 }
