@@ -42,6 +42,13 @@
 //! Units: metres in and out; all angles in radians. Nothing in the hot path allocates unless
 //! surface points are requested ([`wrap_ellipsoid_with_points`]).
 //!
+//! **NaN lengths, as in OpenSim.** With a quadrant, the far-side redo sweeps rays from a₀ over
+//! the long way round; when a₀ lies outside the ellipsoid (the plane cuts it off-centre) some
+//! of those rays miss the surface and the surface length becomes NaN. OpenSim 4.6 returns the
+//! same NaN (about 0.3 % of the random quadrant wraps of the conformance sweep, and e.g. MoBL
+//! FDSI/FDSL over `FDS` at some in-range poses); this port keeps
+//! it, so callers that cannot tolerate NaN must check `surface_length.is_nan()`.
+//!
 //! Known departures from OpenSim (none seen in the conformance cases):
 //! * OpenSim keeps the previous call's `c1` in its `PathWrap`; it is only read back when the
 //!   3-D closest-point Newton iteration fails to converge in 64 steps. Here the unprojected
@@ -84,8 +91,9 @@ type V3 = [f64; 3];
 /// Returns [`WrapOutcome::InsideRadius`] if an end point is inside, [`WrapOutcome::NoWrap`] if
 /// the straight segment does not pass through the ellipsoid, otherwise
 /// [`WrapOutcome::Mandatory`] with the tangent points `r1` (p1 side), `r2` and the surface
-/// length (polyline, see the module docs). `surface_points` is left empty (no allocation);
-/// use [`wrap_ellipsoid_with_points`] to get them.
+/// length (polyline, see the module docs; NaN in the rare quadrant case where OpenSim's is NaN
+/// too). `surface_points` is left empty (no allocation); use [`wrap_ellipsoid_with_points`] to
+/// get them.
 ///
 /// Non-positive or non-finite `dimensions` give [`WrapOutcome::NoWrap`] (OpenSim refuses such
 /// a model at load; see [`check_dimensions`]). A quadrant axis index above 2 is treated as
