@@ -283,8 +283,9 @@ pub(crate) fn is_probe(tag: &str) -> bool {
 }
 
 /// A type that is an OpenSim `Component` (gets a name on upgrade when it has none). Functions,
-/// `SpatialTransform`, `TransformAxis`, `Appearance`, `VisibleObject`, contact parameters and
-/// the like are plain objects and are left alone.
+/// `SpatialTransform`, `TransformAxis`, `Appearance`, `VisibleObject`, contact parameters,
+/// `PathPointSet` and `PathWrapSet` (plain `Set`s, unlike the `ModelComponentSet`s such as
+/// `BodySet` or `WrapObjectSet`) and the like are plain objects and are left alone.
 pub(crate) fn is_component(tag: &str) -> bool {
     JOINT_TYPES.contains(&tag)
         || PATH_POINT_TYPES.contains(&tag)
@@ -316,8 +317,6 @@ pub(crate) fn is_component(tag: &str) -> bool {
                 | "ContactGeometrySet"
                 | "ProbeSet"
                 | "ComponentSet"
-                | "PathPointSet"
-                | "PathWrapSet"
                 | "WrapObjectSet"
         )
 }
