@@ -342,6 +342,7 @@ def dump_joint(j):
                     "coordinates": [ax.get_coordinates(i) for i in range(ax.getPropertyByName("coordinates").size())],
                     "axis": vec(ax.get_axis(), 3),
                     "function_type": fn.getConcreteClassName() if fn is not None else None,
+                    "function": dump_object(fn) if fn is not None else None,
                 }
             )
         out["spatial_transform"] = axes
@@ -371,6 +372,7 @@ def dump_coordinate(c, index):
         "prescribed": props["prescribed"],
         "is_free_to_satisfy_constraints": props["is_free_to_satisfy_constraints"],
         "prescribed_function_type": pf.getValueAsObject(0).getConcreteClassName() if pf.size() else None,
+        "prescribed_function": dump_object(pf.getValueAsObject(0)) if pf.size() else None,
         "motion_type": MOTION.get(c.getMotionType(), str(c.getMotionType())),
         "mobilizer_q_index": c.getMobilizerQIndex(),
     }
