@@ -329,8 +329,7 @@ impl PathWorkspace {
     /// Surface length over PathWrap `k` in the last computed path, if it wraps (m).
     pub fn wrap_length(&self, k: usize) -> Option<f64> {
         self.path
-            .iter()
-            .any(|e| *e == Entry::Wrap(k, 1))
+            .contains(&Entry::Wrap(k, 1))
             .then(|| self.wraps[k].surface_length)
     }
 

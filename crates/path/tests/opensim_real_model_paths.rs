@@ -41,6 +41,11 @@ fn diff(a: f64, b: f64) -> f64 {
     }
 }
 
+/// `a > b`, or `a` is NaN (a NaN error always counts as a failure).
+fn exceeds(a: f64, b: f64) -> bool {
+    a.is_nan() || a > b
+}
+
 fn v3(v: &Value) -> Vector3<f64> {
     Vector3::new(num(&v[0]), num(&v[1]), num(&v[2]))
 }
@@ -101,13 +106,21 @@ fn wrap_object(w: &Value) -> WrapObject {
 }
 
 fn check_model(file: &str) {
-    let path = format!("{}/../../tests/reference/wrap/{file}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../../tests/reference/wrap/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let Ok(text) = std::fs::read_to_string(&path) else {
         println!("SKIPPED: {path} not found (generate it with tools/oracle/wrap_cases.py)");
         return;
     };
     let doc: Value = serde_json::from_str(&text).unwrap();
-    let objects: Vec<WrapObject> = doc["wrap_objects"].as_array().unwrap().iter().map(wrap_object).collect();
+    let objects: Vec<WrapObject> = doc["wrap_objects"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(wrap_object)
+        .collect();
     let names: Vec<String> = doc["wrap_objects"]
         .as_array()
         .unwrap()
@@ -144,8 +157,18 @@ fn check_model(file: &str) {
                 linear: v3(&v["linear"]),
             })
             .collect();
-        let q: Vec<f64> = posture["q"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
-        let u: Vec<f64> = posture["u"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+        let q: Vec<f64> = posture["q"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let u: Vec<f64> = posture["u"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
         let moving = posture["moving_points"].as_array().unwrap();
         for (ip, p) in paths.iter().enumerate() {
             let name = format!("{} posture {pi_post}", p["name"].as_str().unwrap());
@@ -165,12 +188,18 @@ fn check_model(file: &str) {
                             body,
                             location: v3(&pt["location"]),
                             coordinate: Some(pt["coordinate"].as_u64().unwrap() as usize),
-                            range: [pt["range"][0].as_f64().unwrap(), pt["range"][1].as_f64().unwrap()],
+                            range: [
+                                pt["range"][0].as_f64().unwrap(),
+                                pt["range"][1].as_f64().unwrap(),
+                            ],
                         },
                         "moving" => {
                             let m = moving
                                 .iter()
-                                .find(|m| m["path"].as_u64() == Some(ip as u64) && m["point"].as_u64() == Some(k as u64))
+                                .find(|m| {
+                                    m["path"].as_u64() == Some(ip as u64)
+                                        && m["point"].as_u64() == Some(k as u64)
+                                })
                                 .unwrap();
                             let (loc, d) = (v3(&m["location"]), v3(&m["d_location_dq"]));
                             let f = |i: usize| SharedFunction(Arc::new(Frozen(loc[i], d[i])));
@@ -214,38 +243,50 @@ fn check_model(file: &str) {
             let (l_os, s_os) = (num(&r["length"]), num(&r["lengthening_speed"]));
             let dl = diff(length, l_os);
             let ds = diff(speed, s_os);
-            if !(dl <= worst.0) {
+            if exceeds(dl, worst.0) {
                 worst = (dl, name.clone());
             }
-            if !(ds <= worst_speed.0) {
+            if exceeds(ds, worst_speed.0) {
                 worst_speed = (ds, name.clone());
             }
-            if !(dl <= LENGTH_TOL) || !(ds <= SPEED_TOL) {
+            if exceeds(dl, LENGTH_TOL) || exceeds(ds, SPEED_TOL) {
                 failures.push(format!(
                     "{name}: length {length} vs {l_os} (Δ {dl:.3e}), speed {speed} vs {s_os} (Δ {ds:.3e})"
                 ));
             }
             let cur = ws.current_path();
             let theirs = r["current_path"].as_array().unwrap();
-            if cur.iter().any(|c| matches!(c.origin, PointOrigin::Wrap { .. })) {
+            if cur
+                .iter()
+                .any(|c| matches!(c.origin, PointOrigin::Wrap { .. }))
+            {
                 n_wrapped += 1;
             }
             if cur.len() != theirs.len() {
-                failures.push(format!("{name}: {} current points vs OpenSim {}", cur.len(), theirs.len()));
+                failures.push(format!(
+                    "{name}: {} current points vs OpenSim {}",
+                    cur.len(),
+                    theirs.len()
+                ));
                 continue;
             }
             for (k, (c, t)) in cur.iter().zip(theirs).enumerate() {
                 let tl = v3(&t["location"]);
                 let d = (0..3).map(|i| diff(c.local[i], tl[i])).fold(0.0, f64::max);
-                if !(d <= worst_pt.0) {
+                if exceeds(d, worst_pt.0) {
                     worst_pt = (d, format!("{name} point {k}"));
                 }
                 let ours_wo = match c.origin {
-                    PointOrigin::Wrap { path_wrap, .. } => Some(names[def.path_wraps[path_wrap].wrap_object].as_str()),
+                    PointOrigin::Wrap { path_wrap, .. } => {
+                        Some(names[def.path_wraps[path_wrap].wrap_object].as_str())
+                    }
                     PointOrigin::Defined(_) => None,
                 };
                 let theirs_wo = t.get("wrap_object").map(|w| w.as_str().unwrap());
-                if c.body as u64 != t["body"].as_u64().unwrap() || ours_wo != theirs_wo || !(d <= POINT_TOL) {
+                if c.body as u64 != t["body"].as_u64().unwrap()
+                    || ours_wo != theirs_wo
+                    || exceeds(d, POINT_TOL)
+                {
                     failures.push(format!(
                         "{name} point {k}: {ours_wo:?} body {} at {:?} vs OpenSim {theirs_wo:?} body {} at {:?} (Δ {d:.3e})",
                         c.body, c.local, t["body"], t["location"]
@@ -259,7 +300,12 @@ fn check_model(file: &str) {
          worst point error {:.3e} m ({}), worst speed error {:.3e} m/s ({})",
         worst.0, worst.1, worst_pt.0, worst_pt.1, worst_speed.0, worst_speed.1
     );
-    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]

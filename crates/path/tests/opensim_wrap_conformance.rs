@@ -10,8 +10,8 @@
 //! failing on any real difference in the heuristics (which show up at ≥ 1e-6 m).
 
 use handsim_path::{
-    BodyVelocity, LocationFunction, MovingCoordinate, SharedFunction, PathDefinition, PathPoint, PathWrap, PointOrigin, Quadrant, WrapMethod,
-    WrapObject, WrapSurface,
+    BodyVelocity, LocationFunction, MovingCoordinate, PathDefinition, PathPoint, PathWrap,
+    PointOrigin, Quadrant, SharedFunction, WrapMethod, WrapObject, WrapSurface,
 };
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use serde_json::Value;
@@ -33,8 +33,17 @@ const LENGTH_TOL: f64 = 1e-9;
 const POINT_TOL: f64 = 1e-9;
 const SPEED_TOL: f64 = 1e-9;
 
+/// `a > b`, or `a` is NaN (a NaN error always counts as a failure).
+fn exceeds(a: f64, b: f64) -> bool {
+    a.is_nan() || a > b
+}
+
 fn v3(v: &Value) -> Vector3<f64> {
-    Vector3::new(v[0].as_f64().unwrap(), v[1].as_f64().unwrap(), v[2].as_f64().unwrap())
+    Vector3::new(
+        v[0].as_f64().unwrap(),
+        v[1].as_f64().unwrap(),
+        v[2].as_f64().unwrap(),
+    )
 }
 
 fn quadrant(s: &str) -> Quadrant {
@@ -64,7 +73,10 @@ struct Case {
 }
 
 fn load(file: &str) -> Vec<Case> {
-    let path = format!("{}/../../tests/reference/wrap/{file}", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../../tests/reference/wrap/{file}",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let doc: Value = serde_json::from_str(&text).unwrap();
     let mut out = Vec::new();
@@ -85,7 +97,10 @@ fn load(file: &str) -> Vec<Case> {
                         body,
                         location: v3(&p["location"]),
                         coordinate: Some(p["coordinate"].as_u64().unwrap() as usize),
-                        range: [p["range"][0].as_f64().unwrap(), p["range"][1].as_f64().unwrap()],
+                        range: [
+                            p["range"][0].as_f64().unwrap(),
+                            p["range"][1].as_f64().unwrap(),
+                        ],
                     },
                     "moving" => {
                         let c = p["coordinate"].as_u64().unwrap() as usize;
@@ -192,7 +207,8 @@ fn load(file: &str) -> Vec<Case> {
                 (
                     p["body"].as_u64().unwrap() as usize,
                     v3(&p["location"]),
-                    p.get("wrap_object").map(|w| w.as_str().unwrap().to_string()),
+                    p.get("wrap_object")
+                        .map(|w| w.as_str().unwrap().to_string()),
                     p["name"].as_str().unwrap().to_string(),
                 )
             })
@@ -206,8 +222,18 @@ fn load(file: &str) -> Vec<Case> {
             speed: c["lengthening_speed"].as_f64().unwrap(),
             path,
             wrap_names,
-            q: c["q"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect(),
-            u: c["u"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect(),
+            q: c["q"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect(),
+            u: c["u"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|v| v.as_f64().unwrap())
+                .collect(),
         });
     }
     out
@@ -222,16 +248,18 @@ fn check(file: &str) {
     for c in &cases {
         let mut ws = c.def.workspace();
         let length = ws.compute(&c.def, &c.poses, &c.q).unwrap();
-        let speed = ws.lengthening_speed(&c.def, &c.poses, &c.vels, &c.q, &c.u).unwrap();
+        let speed = ws
+            .lengthening_speed(&c.def, &c.poses, &c.vels, &c.q, &c.u)
+            .unwrap();
         let dl = (length - c.length).abs();
-        if !(dl <= worst.0) {
+        if exceeds(dl, worst.0) {
             worst = (dl, c.name.clone());
         }
         let ds = (speed - c.speed).abs();
-        if !(ds <= worst_speed.0) {
+        if exceeds(ds, worst_speed.0) {
             worst_speed = (ds, c.name.clone());
         }
-        if !(dl <= LENGTH_TOL) || !(ds <= SPEED_TOL) {
+        if exceeds(dl, LENGTH_TOL) || exceeds(ds, SPEED_TOL) {
             failures.push(format!(
                 "{}: length {length} vs OpenSim {} (Δ {dl:.3e}); speed {speed} vs {} (Δ {ds:.3e})",
                 c.name, c.length, c.speed
@@ -260,10 +288,10 @@ fn check(file: &str) {
                 }
             };
             let d = (p.local - loc).norm();
-            if !(d <= worst_pt.0) {
+            if exceeds(d, worst_pt.0) {
                 worst_pt = (d, format!("{} point {k}", c.name));
             }
-            if p.body != *body || &ours_wo != wo || !(d <= POINT_TOL) {
+            if p.body != *body || &ours_wo != wo || exceeds(d, POINT_TOL) {
                 failures.push(format!(
                     "{} point {k}: body {} {:?} at {:?} vs OpenSim body {body} {wo:?} at {:?} (Δ {d:.3e})",
                     c.name, p.body, ours_wo, p.local, loc
@@ -282,7 +310,12 @@ fn check(file: &str) {
         worst_speed.0,
         worst_speed.1
     );
-    assert!(failures.is_empty(), "{} failures:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]
@@ -329,6 +362,12 @@ fn opensim_stale_wrap_point_cache_matters() {
             worst = (d, c.name.clone());
         }
     }
-    println!("without the stale-cache emulation: worst length difference {:.3e} m ({})", worst.0, worst.1);
-    assert!(worst.0 > 1e-6, "the stale-cache emulation is not exercised by multi.json");
+    println!(
+        "without the stale-cache emulation: worst length difference {:.3e} m ({})",
+        worst.0, worst.1
+    );
+    assert!(
+        worst.0 > 1e-6,
+        "the stale-cache emulation is not exercised by multi.json"
+    );
 }

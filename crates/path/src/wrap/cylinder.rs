@@ -139,9 +139,7 @@ pub fn wrap_cylinder(
             }
         } else if a1 {
             pick_a_b(&mut far_side)
-        } else if b1 {
-            pick_b_a(&mut far_side)
-        } else if on_active(&r2a) {
+        } else if b1 || on_active(&r2a) {
             pick_b_a(&mut far_side)
         } else if on_active(&r2b) {
             pick_a_b(&mut far_side)

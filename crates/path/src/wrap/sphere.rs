@@ -60,7 +60,7 @@ pub fn wrap_sphere(
     }
     let l1 = (-b + disc.sqrt()) / (2.0 * a);
     let l2 = (-b - disc.sqrt()) / (2.0 * a);
-    if !(0.0 < l1 && l1 < 1.0) || !(0.0 < l2 && l2 < 1.0) || l1 < l2 {
+    if !(0.0 < l1 && l1 < 1.0 && 0.0 < l2 && l2 < 1.0) || l1 < l2 {
         return WrapOutcome::NoWrap;
     }
 
