@@ -28,6 +28,22 @@ impl LocationFunction for ConstantLocation {
     }
 }
 
+impl LocationFunction for handsim_functions::Function {
+    fn value(&self, x: f64) -> f64 {
+        self.value1(x)
+    }
+    fn derivative(&self, x: f64) -> f64 {
+        self.d1(x)
+    }
+}
+
+impl SharedFunction {
+    /// Wraps an OpenSim function read from a model.
+    pub fn from_function(f: handsim_functions::Function) -> SharedFunction {
+        SharedFunction(Arc::new(f))
+    }
+}
+
 /// A shared, thread-safe location function.
 #[derive(Clone)]
 pub struct SharedFunction(pub Arc<dyn LocationFunction>);

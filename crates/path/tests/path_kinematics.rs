@@ -420,3 +420,30 @@ fn errors_are_reported() {
     );
     println!("{}", e.unwrap_err());
 }
+
+/// OpenSim functions plug in directly: a MovingPathPoint on a LinearFunction / SimmSpline.
+#[test]
+fn opensim_functions_drive_moving_points() {
+    let lin = handsim_functions::Function::linear(0.5, 0.01);
+    let spl = handsim_functions::Function::simm_spline(
+        vec![0.0, 1.0, 2.0, 3.0],
+        vec![0.0, 0.01, 0.0, -0.01],
+    )
+    .unwrap();
+    let p = PathPoint::Moving {
+        body: 0,
+        functions: [
+            SharedFunction::from_function(lin),
+            SharedFunction::from_function(spl),
+            SharedFunction(Arc::new(handsim_path::ConstantLocation(0.002))),
+        ],
+        coordinate: Some(MovingCoordinate {
+            index: 0,
+            range_min: 0.0,
+            range_max: 3.0,
+        }),
+    };
+    // Knot values are exact for the spline; the linear function exactly 0.5·1 + 0.01.
+    assert_eq!(p.location(&[1.0]), v(0.51, 0.01, 0.002));
+    assert_eq!(p.d_location_dq(&[1.0]).x, 0.5);
+}
