@@ -102,6 +102,7 @@ fn finger_counts_and_names() {
             ("EDC", "Millard2012EquilibriumMuscle"),
             ("LUM", "Millard2012EquilibriumMuscle"),
             ("mcp_flexion_limit", "CoordinateLimitForce"),
+            ("mcp_abduction_limit", "CoordinateLimitForce"),
             ("pip_passive_torque", "FunctionBasedBushingForce"),
         ]
     );
@@ -346,8 +347,8 @@ fn finger_passive_forces() {
             assert_eq!(c.coordinate, m.coordinate_index("mcp_flexion").unwrap());
             // Degrees and N·m/deg as written (mcp_flexion is Rotational, so OpenSim converts).
             assert_eq!((c.upper_limit, c.lower_limit), (90.0, -20.0));
-            assert_eq!((c.upper_stiffness, c.lower_stiffness), (0.004, 0.006));
-            assert_eq!((c.damping, c.transition), (0.0004, 5.0));
+            assert_eq!((c.upper_stiffness, c.lower_stiffness), (0.1, 0.08));
+            assert_eq!((c.damping, c.transition), (0.001, 5.0));
         }
         other => panic!("expected a CoordinateLimitForce, got {}", other.type_name()),
     }

@@ -349,9 +349,16 @@ def build(tsl):
     # ---- passive structures
     # MCP flexion limits: limits in degrees and stiffness in N m/deg because mcp_flexion is
     # Rotational (CoordinateLimitForce converts them); 90 deg flexion, -20 deg extension.
-    clf = osim.CoordinateLimitForce("mcp_flexion", 90.0, 0.004, -20.0, 0.006, 0.0004, 5.0, False)
+    # 0.1 N m/deg = 5.7 N m/rad: full FDP+FDS activation (about 2 N m at the MCP) pushes the
+    # joint some 20 deg into the limit.
+    clf = osim.CoordinateLimitForce("mcp_flexion", 90.0, 0.1, -20.0, 0.08, 0.001, 5.0, False)
     clf.setName("mcp_flexion_limit")
     model.addForce(clf)
+    # MCP abduction: nothing else resists it (the muscles run nearly in the sagittal plane), so
+    # a limit at +-10 deg (collateral ligaments) keeps forward simulations sane.
+    clf_abd = osim.CoordinateLimitForce("mcp_abduction", 10.0, 0.05, -10.0, 0.05, 0.001, 5.0, False)
+    clf_abd.setName("mcp_abduction_limit")
+    model.addForce(clf_abd)
 
     # PIP passive torque through a bushing between the proximal phalanx head and the
     # middle phalanx base: theta_z is the PIP flexion deflection, M_z(theta_z) a SimmSpline
@@ -419,7 +426,7 @@ def check(path):
     counts = (model.getBodySet().getSize(), model.getJointSet().getSize(), cs.getSize(),
               model.getConstraintSet().getSize(), model.getForceSet().getSize(), model.getMuscles().getSize())
     print("loaded %s: bodies %d joints %d coordinates %d constraints %d forces %d muscles %d" % ((path,) + counts))
-    assert counts == (4, 4, 4, 1, 6, 4), counts
+    assert counts == (4, 4, 4, 1, 7, 4), counts
 
     fs = model.getForceSet()
     problems = []
@@ -482,11 +489,44 @@ def check(path):
               f"normalized fibre length at default pose {nfl:.3f}")
         if not 0.6 < nfl < 1.4:
             problems.append(f"{name} normalized fibre length {nfl} at default pose")
+    problems += grip_smoke_test(path)
     if problems:
         print("PROBLEMS:\n  " + "\n  ".join(problems))
         return 1
     print("finger model checks passed")
     return 0
+
+
+GRIP_EXCITATION = {"FDP": 0.6, "FDS": 0.4, "EDC": 0.05, "LUM": 0.2}
+
+
+def grip_smoke_test(path):
+    """Forward simulation in OpenSim (0.3 s, constant excitations GRIP_EXCITATION, muscles
+    equilibrated first, integrator accuracy 1e-5): the finger must close into a fist that the
+    passive structures stop, without leaving the plane."""
+    model = osim.Model(path)
+    controller = osim.PrescribedController()
+    controller.setName("grip")
+    for name, value in GRIP_EXCITATION.items():
+        controller.addActuator(osim.Actuator.safeDownCast(model.getForceSet().get(name)))
+        controller.prescribeControlForActuator(name, osim.Constant(value))
+    model.addController(controller)
+    state = model.initSystem()
+    model.equilibrateMuscles(state)
+    manager = osim.Manager(model)
+    manager.setIntegratorAccuracy(1e-5)
+    state.setTime(0.0)
+    manager.initialize(state)
+    state = manager.integrate(0.3)
+    cs = model.getCoordinateSet()
+    q = {cs.get(i).getName(): cs.get(i).getValue(state) for i in range(cs.getSize())}
+    print("grip smoke test, q at 0.3 s:", ", ".join(f"{k} {v:.3f}" for k, v in q.items()))
+    problems = []
+    for name, lo, hi in [("mcp_flexion", 1.2, 1.9), ("pip_flexion", 1.2, 1.9), ("dip_flexion", 0.8, 1.4),
+                         ("mcp_abduction", -0.2, 0.2)]:
+        if not lo <= q[name] <= hi:
+            problems.append(f"grip: {name} = {q[name]} outside [{lo}, {hi}]")
+    return problems
 
 
 def main():
