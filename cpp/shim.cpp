@@ -39,6 +39,10 @@ SimbodySystem::~SimbodySystem() = default;
 struct SimbodyState::Impl {
     explicit Impl(const SimTK::State& s) : state(s) {}
     SimTK::State state;
+    // Scratch for jacobian_transpose, so repeated calls do not allocate. Per state, hence per
+    // thread; never part of the physics.
+    SimTK::Vector_<SimTK::SpatialVec> scratch_forces;
+    SimTK::Vector scratch_gen;
 };
 SimbodyState::SimbodyState(std::unique_ptr<Impl> i) : impl(std::move(i)) {}
 SimbodyState::~SimbodyState() = default;
@@ -186,7 +190,13 @@ void body_xyz_rotation(rust::Slice<const double> angles, rust::Slice<double> out
 std::unique_ptr<SimbodySystem> new_system(rust::Slice<const double> gravity,
                                           const FunctionTable& table) {
     auto sys = std::make_unique<SimbodySystem>(std::make_unique<SimbodySystem::Impl>(table));
-    SimTK::Force::Gravity(sys->impl->forces, sys->impl->matter, vec3(gravity, "gravity"));
+    // Direction and magnitude exactly as OpenSim's Model::createMultibodySystem computes them
+    // (a direction is needed even for zero gravity).
+    const Vec3 g = vec3(gravity, "gravity");
+    const Real magnitude = g.norm();
+    const SimTK::UnitVec3 direction =
+        magnitude == 0 ? SimTK::UnitVec3(0, -1, 0) : SimTK::UnitVec3(g / magnitude);
+    SimTK::Force::Gravity(sys->impl->forces, sys->impl->matter, direction, magnitude);
     return sys;
 }
 
@@ -463,12 +473,14 @@ void jacobian_transpose(const SimbodySystem& sys, const SimbodyState& st,
     need_len(body_forces.size(), 6 * static_cast<std::size_t>(nb - 1), "body force array");
     need_len(out.size(), st.impl->state.getNU(), "generalized force buffer");
     at_stage(st.impl->state, SimTK::Stage::Position, "jacobian_transpose");
-    SimTK::Vector_<SimTK::SpatialVec> F(nb, SimTK::SpatialVec(Vec3(0), Vec3(0)));
+    SimTK::Vector_<SimTK::SpatialVec>& F = st.impl->scratch_forces;
+    F.resize(nb);
+    F[0] = SimTK::SpatialVec(Vec3(0), Vec3(0));
     for (int b = 1; b < nb; ++b) {
         const double* f = &body_forces[6 * (b - 1)];
         F[b] = SimTK::SpatialVec(Vec3(f[0], f[1], f[2]), Vec3(f[3], f[4], f[5]));
     }
-    SimTK::Vector g;
+    SimTK::Vector& g = st.impl->scratch_gen;
     sys.impl->matter.multiplyBySystemJacobianTranspose(st.impl->state, F, g);
     for (int i = 0; i < g.size(); ++i) out[i] = g[i];
 }
@@ -482,6 +494,55 @@ void mass_matrix(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<d
     S.matter.calcM(st.impl->state, M);
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nu; ++j) out[static_cast<std::size_t>(i) * nu + j] = M(i, j);
+}
+
+void state_get_udot(const SimbodyState& st, rust::Slice<double> out) {
+    at_stage(st.impl->state, SimTK::Stage::Acceleration, "udot");
+    const SimTK::Vector& a = st.impl->state.getUDot();
+    need_len(out.size(), a.size(), "udot buffer");
+    for (int i = 0; i < a.size(); ++i) out[i] = a[i];
+}
+
+void constraint_layout(const SimbodySystem& sys, const SimbodyState& st, std::size_t c,
+                       rust::Slice<std::size_t> out) {
+    const SimTK::Constraint& k = finalized(sys).matter.getConstraint(constraint_index(sys, c));
+    need_len(out.size(), 3, "layout buffer");
+    at_stage(st.impl->state, SimTK::Stage::Model, "constraint_layout");
+    out[0] = k.getNumConstrainedBodies();
+    out[1] = k.getNumConstrainedU(st.impl->state);
+    out[2] = k.getNumConstrainedBodies() > 0
+                 ? static_cast<std::size_t>(k.getAncestorMobilizedBody().getMobilizedBodyIndex())
+                 : 0;
+}
+
+void constraint_forces(const SimbodySystem& sys, const SimbodyState& st, std::size_t c,
+                       rust::Slice<std::size_t> bodies, rust::Slice<double> body_forces,
+                       rust::Slice<double> mobility_forces) {
+    const SimTK::Constraint& k = finalized(sys).matter.getConstraint(constraint_index(sys, c));
+    const SimTK::State& s = st.impl->state;
+    const int nb = k.getNumConstrainedBodies();
+    const int nu = k.getNumConstrainedU(s);
+    need_len(bodies.size(), nb, "constrained body buffer");
+    need_len(body_forces.size(), 6 * static_cast<std::size_t>(nb), "constraint body forces");
+    need_len(mobility_forces.size(), nu, "constraint mobility forces");
+    for (int b = 0; b < nb; ++b)
+        bodies[b] = k.getMobilizedBodyFromConstrainedBody(SimTK::ConstrainedBodyIndex(b))
+                        .getMobilizedBodyIndex();
+    for (double& x : body_forces) x = 0;
+    for (double& x : mobility_forces) x = 0;
+    if (k.isDisabled(s)) return;
+    at_stage(s, SimTK::Stage::Acceleration, "constraint_forces");
+    SimTK::Vector_<SimTK::SpatialVec> F;
+    SimTK::Vector m;
+    k.calcConstraintForcesFromMultipliers(s, k.getMultipliersAsVector(s), F, m);
+    need_len(F.size(), nb, "Simbody constraint body forces");
+    need_len(m.size(), nu, "Simbody constraint mobility forces");
+    for (int b = 0; b < nb; ++b)
+        for (int i = 0; i < 3; ++i) {
+            body_forces[6 * b + i] = F[b][0][i];
+            body_forces[6 * b + 3 + i] = F[b][1][i];
+        }
+    for (int i = 0; i < nu; ++i) mobility_forces[i] = m[i];
 }
 
 }  // namespace handsim

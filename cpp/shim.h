@@ -150,4 +150,21 @@ void jacobian_transpose(const SimbodySystem& sys, const SimbodyState& st,
 // Mass matrix M (nu × nu, row-major) of the whole system. Needs Stage::Position.
 void mass_matrix(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out);
 
+// Generalized accelerations u̇ (nu). Needs Stage::Acceleration.
+void state_get_udot(const SimbodyState& st, rust::Slice<double> out);
+
+// Constraint `c`'s layout: out = [number of constrained bodies, number of constrained mobilities,
+// mobilized-body index of the ancestor body A in which its body forces are expressed].
+void constraint_layout(const SimbodySystem& sys, const SimbodyState& st, std::size_t c,
+                       rust::Slice<std::size_t> out);
+
+// The forces constraint `c` applies, from its multipliers (Constraint::
+// calcConstraintForcesFromMultipliers): `bodies` gets the constrained bodies' mobilized-body
+// indices, `body_forces` 6 per body (moment about the body origin, then force; expressed in
+// the ancestor frame A), `mobility_forces` one per constrained mobility. All zero when the
+// constraint is disabled. Needs Stage::Acceleration.
+void constraint_forces(const SimbodySystem& sys, const SimbodyState& st, std::size_t c,
+                       rust::Slice<std::size_t> bodies, rust::Slice<double> body_forces,
+                       rust::Slice<double> mobility_forces);
+
 }  // namespace handsim

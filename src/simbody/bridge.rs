@@ -132,6 +132,21 @@ pub(crate) mod ffi {
             body_forces: &[f64],
             out: &mut [f64],
         ) -> Result<()>;
+        fn state_get_udot(st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        fn constraint_layout(
+            sys: &SimbodySystem,
+            st: &SimbodyState,
+            c: usize,
+            out: &mut [usize],
+        ) -> Result<()>;
+        fn constraint_forces(
+            sys: &SimbodySystem,
+            st: &SimbodyState,
+            c: usize,
+            bodies: &mut [usize],
+            body_forces: &mut [f64],
+            mobility_forces: &mut [f64],
+        ) -> Result<()>;
         fn mass_matrix(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
     }
 }

@@ -23,8 +23,8 @@ pub use functions::{
     AxisFunction, ConstantFunction, CouplerResidual, FunctionTable, LinearFunction, SharedFunction,
 };
 pub use system::{
-    add_point_force, body_xyz_rotation, pose, AssemblySpec, MobilityRange, RestrictedCoordinate,
-    Stage, State, System, TrackedCoordinate,
+    add_point_force, body_xyz_rotation, pose, AssemblySpec, ConstraintForces, MobilityRange,
+    RestrictedCoordinate, Stage, State, System, TrackedCoordinate,
 };
 
 /// The version of the Simbody library handsim is linked against, e.g. `"3.7.0"`.

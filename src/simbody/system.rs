@@ -44,6 +44,26 @@ pub struct MobilityRange {
     pub nu: usize,
 }
 
+/// The forces one constraint applies to the system, from Simbody's
+/// `Constraint::calcConstraintForcesFromMultipliers` **negated**: Simbody (and therefore
+/// OpenSim's reaction records, `Constraint::getRecordValues`, §3) reports them "opposite in sign
+/// from applied forces"; here they are the loads the constraint *applies to* each body.
+/// OpenSim's records are `-body_forces` (reordered force first, then moment), same frame, same
+/// moment point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConstraintForces {
+    /// The body whose frame A the body forces are expressed in (the constrained bodies'
+    /// common ancestor; Ground when that is Ground).
+    pub ancestor: BodyRef,
+    /// The constrained bodies, in Simbody's constrained-body order (Weld/Ball: body1, body2).
+    pub bodies: Vec<BodyRef>,
+    /// Per constrained body: moment about the body origin (N·m), then force (N), both in A,
+    /// applied *by* the constraint *to* the body.
+    pub body_forces: Vec<[f64; 6]>,
+    /// Generalized forces the constraint applies to the constrained mobilities (N·m or N).
+    pub mobility_forces: Vec<f64>,
+}
+
 /// One coordinate the assembler should keep near a value (a `SimTK::QValue` goal).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrackedCoordinate {
@@ -179,6 +199,10 @@ impl State {
     /// Sets the time (s); invalidates Stage::Time and later.
     pub fn set_time(&mut self, t: f64) {
         ffi::state_set_time(self.raw_mut(), t)
+    }
+    /// Generalized accelerations u̇ (length nu); needs Stage::Acceleration.
+    pub fn udot(&self, out: &mut [f64]) -> Result<(), SimbodyError> {
+        ffi::state_get_udot(self.raw_ref(), out).context("State::udot")
     }
     /// Number of position-level constraint equations (holonomic errors) currently enabled.
     pub fn n_q_err(&self) -> usize {
@@ -606,6 +630,48 @@ impl System {
         self.check(st)?;
         ffi::jacobian_transpose(self.sys(), st.raw_ref(), body_forces, out)
             .context("multiplyBySystemJacobianTranspose")
+    }
+
+    /// The forces constraint `c` applies in `st` (zero when disabled). Needs
+    /// Stage::Acceleration (Simbody computes the multipliers there).
+    pub fn constraint_forces(
+        &self,
+        st: &State,
+        c: usize,
+    ) -> Result<ConstraintForces, SimbodyError> {
+        self.check(st)?;
+        let what = format_args!("forces of constraint {c}");
+        let mut layout = [0usize; 3];
+        ffi::constraint_layout(self.sys(), st.raw_ref(), c, &mut layout).context(what)?;
+        let [nb, nu, anc] = layout;
+        let mut bodies = vec![0usize; nb];
+        let mut flat = vec![0.0; 6 * nb];
+        let mut mobility_forces = vec![0.0; nu];
+        ffi::constraint_forces(
+            self.sys(),
+            st.raw_ref(),
+            c,
+            &mut bodies,
+            &mut flat,
+            &mut mobility_forces,
+        )
+        .context(format_args!("forces of constraint {c}"))?;
+        let body_ref = |m: usize| {
+            if m == 0 {
+                BodyRef::Ground
+            } else {
+                BodyRef::Body(m - 1)
+            }
+        };
+        Ok(ConstraintForces {
+            ancestor: body_ref(anc),
+            bodies: bodies.into_iter().map(body_ref).collect(),
+            body_forces: flat
+                .chunks_exact(6)
+                .map(|f| [-f[0], -f[1], -f[2], -f[3], -f[4], -f[5]])
+                .collect(),
+            mobility_forces: mobility_forces.into_iter().map(|f| -f).collect(),
+        })
     }
 
     /// The system mass matrix M (nu × nu, row-major, kg·m² / kg mixed by coordinate type) at
