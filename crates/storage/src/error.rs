@@ -40,6 +40,16 @@ pub enum StorageError {
         /// Number of data columns (labels, time excluded).
         expected: usize,
     },
+    /// `Table::from_rows` was given a different number of times and rows.
+    #[error("table '{table}': {times} times but {rows} rows")]
+    TimeCount {
+        /// Table name.
+        table: String,
+        /// Number of time values.
+        times: usize,
+        /// Number of rows.
+        rows: usize,
+    },
     /// A column lookup found no column or more than one.
     #[error("table '{table}': column '{key}': {message}")]
     Column {

@@ -64,11 +64,10 @@ impl Table {
     ) -> Result<Self> {
         let mut t = Table::new(name, labels);
         if time.len() != rows.len() {
-            return Err(StorageError::RowLength {
+            return Err(StorageError::TimeCount {
                 table: t.name.clone(),
-                row: time.len().min(rows.len()),
-                got: time.len(),
-                expected: rows.len(),
+                times: time.len(),
+                rows: rows.len(),
             });
         }
         for (tm, r) in time.into_iter().zip(rows) {

@@ -222,6 +222,14 @@ fn unwritable_tables_are_refused() {
             ..
         })
     ));
+    assert!(matches!(
+        Table::from_rows("x", vec!["a".into()], vec![0.0, 1.0], &[vec![1.0]]),
+        Err(StorageError::TimeCount {
+            times: 2,
+            rows: 1,
+            ..
+        })
+    ));
     t.set_metadata("k", "v\nw");
     assert!(to_sto_string(&t).is_err());
 }
