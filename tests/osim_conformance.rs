@@ -13,7 +13,7 @@
 //! Tolerances:
 //! * **exact** (bit-for-bit, NaN = NaN, −0 = +0) for every value read from the document: both
 //!   sides parse the same decimal text to the nearest double;
-//! * **1e-13** (absolute; rotations are O(1), offsets O(0.1 m)) for offset-frame transforms in
+//! * **1e-15** (absolute; rotations are O(1), offsets O(0.1 m)) for offset-frame transforms in
 //!   their base frames, which this test composes from the offset frames while OpenSim composes
 //!   them in Simbody: the same products rounded in a different order;
 //! * **scaled 1e-12** (`|a − b| ≤ 1e-12·max(1, |b|)`, the functions crate's conformance bound)
@@ -359,7 +359,7 @@ fn transform_in_base(model: &Model, frame: FrameRef, depth: usize) -> (Mat3, [f6
     }
 }
 
-const TRANSFORM_TOL: f64 = 1e-13;
+const TRANSFORM_TOL: f64 = 1e-15;
 
 fn check_frame_in_base(c: &mut Check, model: &Model, what: &str, frame: FrameRef, theirs: &Value) {
     c.string(
@@ -592,6 +592,17 @@ fn check_bodies(c: &mut Check, m: &Model, r: &Value) {
         &ground_wraps,
         &r["ground"]["wrap_objects"],
     );
+    let ground_meshes: Vec<String> = arr(&r["ground"]["attached_geometry"])
+        .iter()
+        .filter_map(|g| g["mesh_file"].as_str().map(str::to_string))
+        .collect();
+    c.compared += 1;
+    if m.ground.meshes != ground_meshes {
+        c.fail(
+            "ground meshes",
+            format!("reader {:?} vs OpenSim {ground_meshes:?}", m.ground.meshes),
+        );
+    }
 }
 
 fn check_joints(c: &mut Check, m: &Model, r: &Value) {

@@ -276,15 +276,21 @@ def file_curves(xml_root, muscle_type, muscle_name):
 # ---------------------------------------------------------------- model parts
 
 
-def dump_body(b):
+def attached_geometry(frame):
+    """Display geometry attached to a frame: type, name and, for meshes, the file name."""
     geoms = []
-    for k in range(b.getPropertyByName("attached_geometry").size()):
-        g = b.get_attached_geometry(k)
+    for k in range(frame.getPropertyByName("attached_geometry").size()):
+        g = frame.get_attached_geometry(k)
         entry = {"type": g.getConcreteClassName(), "name": g.getName()}
         mesh = osim.Mesh.safeDownCast(g)
         if mesh is not None:
             entry["mesh_file"] = mesh.get_mesh_file()
         geoms.append(entry)
+    return geoms
+
+
+def dump_body(b):
+    geoms = attached_geometry(b)
     wraps = b.getWrapObjectSet()
     return {
         "name": b.getName(),
@@ -547,6 +553,7 @@ def dump_model(path):
         "counts": counts,
         "ground": {
             "path": ground.getAbsolutePathString(),
+            "attached_geometry": attached_geometry(ground),
             "wrap_objects": [gw.get(k).getName() for k in range(gw.getSize())],
         },
         "bodies": [dump_body(bodies.get(k)) for k in range(bodies.getSize())],
