@@ -48,5 +48,7 @@ mod wrap;
 pub mod xml;
 
 pub use error::{ErrorKind, OsimError};
+/// The function type used throughout the model (re-exported from `handsim-functions`).
+pub use handsim_functions::Function;
 pub use model::*;
 pub use read::{read, read_str, ReadOptions, ReadReport, Unsupported, Warning};
