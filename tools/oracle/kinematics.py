@@ -25,6 +25,14 @@ speed (m/s), every moment arm (m, or dimensionless for translational coordinates
 |ma| > 1e-12 as [muscle index, coordinate index, value] for every muscle x non-locked
 coordinate (dependent coordinates included, as OpenSim returns them), and per muscle the
 number of points of getCurrentPath and which of its PathWraps are active.
+Per posture, `implausible_lengths` lists muscles whose length exceeds IMPLAUSIBLE_RATIO x its
+default-posture length by more than IMPLAUSIBLE_EXCESS m: in MoBL, OpenSim's wrapping fails at
+some postures (TMIN up to ~38 m, ECRL 0.85 m at wrist flexion -70 deg); the numbers are
+recorded as OpenSim returns them, the flag only helps a comparison to set them aside.
+Per muscle, the header's `structural_coordinates` are the coordinates that can change its length
+(tree joints between its bodies, Conditional/MovingPathPoint coordinates, closed under couplers);
+OpenSim's computeMomentArm also returns nonzero values outside that set (MoBL thorax r_x/r_y/r_z,
+dependent coordinates), which a kinematic -dL/dq would not.
 
 Output: tests/reference/kinematics/<model>.json, one posture per line, floats by repr.
 The header records the model file's sha256, seed, counts and sampling ranges.
@@ -52,6 +60,9 @@ SWEEP_FRACTIONS = [0.0, 0.25, 0.5, 0.75, 1.0]
 SWITCH_SCAN_POINTS = 17
 SWITCH_BISECTIONS = 10
 MAX_SWITCH_PAIRS = 30
+# advisory flag for OpenSim wrap failures: L > IMPLAUSIBLE_RATIO * L_default and L - L_default > IMPLAUSIBLE_EXCESS
+IMPLAUSIBLE_RATIO = 2.5
+IMPLAUSIBLE_EXCESS = 0.1
 
 MODELS = {
     "arms": {"file": "arms/Hand_Wrist_Model_for_development.osim", "postures": 300},
@@ -110,6 +121,84 @@ class Oracle:
             ws = p.getWrapSet()
             self.wraps.append([ws.get(k).getWrapObject().getName() for k in range(ws.getSize())])
         self.ma_coords = [i for i, c in enumerate(self.coords) if c.getName() not in self.locked]
+        self.only_couplers = all(
+            osim.CoordinateCouplerConstraint.safeDownCast(ct.get(i)) is not None
+            for i in range(ct.getSize())
+        )
+        self.structural = [self.structural_coordinates(k) for k in range(len(self.paths))]
+        self.model.realizeVelocity(self.state)
+        self.default_lengths = [p.getLength(self.state) for p in self.paths]
+
+    # -- which coordinates can move a path ------------------------------------------------
+    def structural_coordinates(self, k):
+        """Indices of the coordinates that can change the length of path k (recorded in the
+        header so that moment arms OpenSim reports outside this set can be told apart).
+
+        A path's length depends only on the relative poses of the bodies its points and wrap
+        objects are fixed to, so only the joints of the tree between those bodies matter (a
+        joint above their common ancestor moves them all rigidly), plus coordinates that
+        Conditional/MovingPathPoints read directly, closed under the coordinate couplers
+        (MomentArmSolver moves coupled coordinates together). Other constraint types: every
+        coordinate. Moment arms are nevertheless computed for every coordinate."""
+        if not self.only_couplers:
+            return list(self.ma_coords)
+        p = self.paths[k]
+        bodies, names = set(), set()
+        pps = p.getPathPointSet()
+        for i in range(pps.getSize()):
+            pt = pps.get(i)
+            bodies.add(pt.getParentFrame().findBaseFrame().getAbsolutePathString())
+            cpp = osim.ConditionalPathPoint.safeDownCast(pt)
+            if cpp is not None:
+                names.add(cpp.getCoordinate().getName())
+            mpp = osim.MovingPathPoint.safeDownCast(pt)
+            if mpp is not None:
+                for has, get in ((mpp.hasXCoordinate, mpp.getXCoordinate),
+                                 (mpp.hasYCoordinate, mpp.getYCoordinate),
+                                 (mpp.hasZCoordinate, mpp.getZCoordinate)):
+                    if has():
+                        names.add(get().getName())
+        ws = p.getWrapSet()
+        for i in range(ws.getSize()):
+            bodies.add(ws.get(i).getWrapObject().getFrame().findBaseFrame().getAbsolutePathString())
+        # chains body -> ground as lists of (body, joint) edges
+        parent = self.parent_edges()
+        chains = []
+        for b in bodies:
+            chain, cur = [], b
+            while cur in parent:
+                pb, j = parent[cur]
+                chain.append((cur, j))
+                cur = pb
+            chains.append(chain)
+        # joints below the common ancestor = edges not shared by all chains
+        edge_sets = [set(c) for c in chains]
+        common = set.intersection(*edge_sets) if edge_sets else set()
+        for es in edge_sets:
+            for _, j in es - common:
+                for ci in range(j.numCoordinates()):
+                    names.add(j.get_coordinates(ci).getName())
+        # close under couplers
+        changed = True
+        while changed:
+            changed = False
+            for dep, ind, _, _ in self.couplers:
+                group = {dep, *ind}
+                if group & names and not group <= names:
+                    names |= group
+                    changed = True
+        return [i for i in self.ma_coords if self.coords[i].getName() in names]
+
+    def parent_edges(self):
+        if not hasattr(self, "_parent"):
+            self._parent = {}
+            js = self.model.getJointSet()
+            for i in range(js.getSize()):
+                j = js.get(i)
+                child = j.getChildFrame().findBaseFrame().getAbsolutePathString()
+                par = j.getParentFrame().findBaseFrame().getAbsolutePathString()
+                self._parent[child] = (par, j)
+        return self._parent
 
     # -- setting a posture ------------------------------------------------------------
     def set_posture(self, qind, uind):
@@ -175,8 +264,14 @@ class Oracle:
                 ma = p.computeMomentArm(s, self.coords[ci])
                 if abs(ma) > MA_THRESHOLD:
                     mas.append([k, ci, ma])
+        implausible = [
+            k for k, L in enumerate(lengths)
+            if L > IMPLAUSIBLE_RATIO * self.default_lengths[k]
+            and L - self.default_lengths[k] > IMPLAUSIBLE_EXCESS
+        ]
         return {
             "kind": kind,
+            "implausible_lengths": implausible,
             "q": q,
             "u": u,
             "uerr_max": uerr_max,
@@ -273,6 +368,7 @@ def run(key):
             "sweep_fractions": SWEEP_FRACTIONS,
             "switch_scan_points": SWITCH_SCAN_POINTS,
             "switch_bisections": SWITCH_BISECTIONS,
+            "implausible_length_rule": {"ratio": IMPLAUSIBLE_RATIO, "excess_m": IMPLAUSIBLE_EXCESS},
         },
         "coordinates": [
             {
@@ -292,7 +388,13 @@ def run(key):
         ],
         "bodies": [b.getName() for b in o.bodies],
         "muscles": [
-            {"name": mu.getName(), "path": mu.getAbsolutePathString(), "wraps": o.wraps[k]}
+            {
+                "name": mu.getName(),
+                "path": mu.getAbsolutePathString(),
+                "wraps": o.wraps[k],
+                "structural_coordinates": o.structural[k],
+                "length_at_default": o.default_lengths[k],
+            }
             for k, mu in enumerate(o.muscles)
         ],
         "moment_arm_coordinates": o.ma_coords,
