@@ -43,8 +43,6 @@ pub struct PathDefinition {
     /// Reproduce OpenSim's stale ground-position cache of wrap points (module doc). Default
     /// true; it only matters for paths with two or more PathWraps.
     pub opensim_stale_wrap_cache: bool,
-    max_body: usize,
-    max_coordinate: Option<usize>,
 }
 
 /// Spatial velocity of a body in ground.
@@ -118,13 +116,26 @@ impl PathDefinition {
                 PathPoint::Moving { .. } => {}
             }
         }
-        let n = points.len() as i32;
-        for (k, pw) in path_wraps.iter().enumerate() {
-            if pw.wrap_object >= wrap_objects.len() {
+        let def = PathDefinition {
+            points,
+            wrap_objects,
+            path_wraps,
+            opensim_stale_wrap_cache: true,
+        };
+        def.check_structure()?;
+        Ok(def)
+    }
+
+    /// The index checks of [`PathDefinition::new`] (the fields are public, so every
+    /// evaluation repeats them; they cost a pass over the points and wraps).
+    fn check_structure(&self) -> Result<(), PathError> {
+        let n = self.points.len() as i32;
+        for (k, pw) in self.path_wraps.iter().enumerate() {
+            if pw.wrap_object >= self.wrap_objects.len() {
                 return Err(PathError::UnknownWrapObject {
                     path_wrap: k,
                     wrap_object: pw.wrap_object,
-                    count: wrap_objects.len(),
+                    count: self.wrap_objects.len(),
                 });
             }
             if pw.range[0] > n || pw.range[1] > n {
@@ -132,25 +143,14 @@ impl PathDefinition {
                     path_wrap: k,
                     start: pw.range[0],
                     end: pw.range[1],
-                    count: points.len(),
+                    count: self.points.len(),
                 });
             }
         }
-        let max_body = points
-            .iter()
-            .map(|p| p.body())
-            .chain(wrap_objects.iter().map(|w| w.body))
-            .max()
-            .unwrap_or(0);
-        let max_coordinate = points.iter().filter_map(|p| p.coordinate()).max();
-        Ok(PathDefinition {
-            points,
-            wrap_objects,
-            path_wraps,
-            opensim_stale_wrap_cache: true,
-            max_body,
-            max_coordinate,
-        })
+        if self.points.is_empty() {
+            return Err(PathError::TooFewPoints(0));
+        }
+        Ok(())
     }
 
     /// A fresh workspace sized for this path.
@@ -160,7 +160,17 @@ impl PathDefinition {
 
     /// Largest body index used (points and wrap objects).
     pub fn max_body(&self) -> usize {
-        self.max_body
+        self.points
+            .iter()
+            .map(|p| p.body())
+            .chain(self.wrap_objects.iter().map(|w| w.body))
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// Largest coordinate index read by a point, if any.
+    pub fn max_coordinate(&self) -> Option<usize> {
+        self.points.iter().filter_map(|p| p.coordinate()).max()
     }
 
     pub(crate) fn check_inputs(
@@ -168,14 +178,16 @@ impl PathDefinition {
         poses: &[Isometry3<f64>],
         q: &[f64],
     ) -> Result<(), PathError> {
-        if self.max_body >= poses.len() {
+        self.check_structure()?;
+        let max_body = self.max_body();
+        if max_body >= poses.len() {
             return Err(PathError::InputTooShort {
                 what: "body poses",
-                needed: self.max_body,
+                needed: max_body,
                 given: poses.len(),
             });
         }
-        if let Some(c) = self.max_coordinate {
+        if let Some(c) = self.max_coordinate() {
             if c >= q.len() {
                 return Err(PathError::InputTooShort {
                     what: "coordinate values",
@@ -185,10 +197,6 @@ impl PathDefinition {
             }
         }
         Ok(())
-    }
-
-    pub(crate) fn max_coordinate(&self) -> Option<usize> {
-        self.max_coordinate
     }
 }
 
@@ -417,5 +425,19 @@ impl PathWorkspace {
             prev_g = g;
         }
         length
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The definition is shared between threads; each thread owns a workspace.
+    #[test]
+    fn definition_is_send_sync_and_workspace_is_send() {
+        fn send_sync<T: Send + Sync>() {}
+        fn send<T: Send>() {}
+        send_sync::<PathDefinition>();
+        send::<PathWorkspace>();
     }
 }

@@ -133,6 +133,7 @@ fn check_model(file: &str) {
     let mut worst_speed = (0.0f64, String::new());
     let mut failures = Vec::new();
     let mut n_evals = 0;
+    let mut elapsed = std::time::Duration::ZERO;
     let mut n_wrapped = 0;
     for (pi_post, posture) in doc["postures"].as_array().unwrap().iter().enumerate() {
         let poses: Vec<Isometry3<f64>> = posture["body_poses"]
@@ -236,8 +237,10 @@ fn check_model(file: &str) {
                 .collect();
             let def = PathDefinition::new(points, objects.clone(), wraps).unwrap();
             let mut ws = def.workspace();
+            let t0 = std::time::Instant::now();
             let length = ws.compute(&def, &poses, &q).unwrap();
             let speed = ws.lengthening_speed(&def, &poses, &vels, &q, &u).unwrap();
+            elapsed += t0.elapsed();
             n_evals += 1;
             let r = &posture["results"][ip];
             let (l_os, s_os) = (num(&r["length"]), num(&r["lengthening_speed"]));
@@ -295,6 +298,11 @@ fn check_model(file: &str) {
             }
         }
     }
+    println!(
+        "{file}: {:.1} µs per path evaluation (length + speed, first call of a fresh workspace, \
+         test profile)",
+        elapsed.as_secs_f64() * 1e6 / n_evals as f64
+    );
     println!(
         "{file}: {n_evals} path evaluations ({n_wrapped} wrapped); worst length error {:.3e} m ({}), \
          worst point error {:.3e} m ({}), worst speed error {:.3e} m/s ({})",
