@@ -274,6 +274,9 @@ fn function_type(f: &Function) -> &'static str {
         Function::GcvSpline(_) => "GCVSpline",
         Function::Sine(_) => "Sine",
         Function::Step(_) => "StepFunction",
+        // A type added to the functions crate later: reported as a mismatch, not a build error.
+        #[allow(unreachable_patterns)]
+        _ => "(a function type this test does not know)",
     }
 }
 
@@ -434,7 +437,7 @@ fn check_function(c: &mut Check, what: &str, f: &Function, theirs: &Value) {
             c.nums(format!("{what} y"), &s.knots.y, &p["y"]);
         }
         // Type checked above; their data is checked by the functions crate's own conformance.
-        Function::GcvSpline(_) | Function::Sine(_) | Function::Step(_) => {}
+        _ => {}
     }
 }
 
@@ -834,6 +837,12 @@ fn check_constraints(c: &mut Check, m: &Model, r: &Value) {
                     &p["location_body_2"],
                 );
             }
+            // A constraint type the reader adds later: a mismatch, not a build error.
+            #[allow(unreachable_patterns)]
+            _ => c.fail(
+                format!("{w} kind"),
+                "a constraint type this test does not compare yet",
+            ),
         }
     }
 }
@@ -899,6 +908,12 @@ fn check_path(c: &mut Check, m: &Model, w: &str, path: &handsim_osim::GeometryPa
                     }
                 }
             }
+            // A point type the reader adds later: a mismatch, not a build error.
+            #[allow(unreachable_patterns)]
+            _ => c.fail(
+                format!("{pw} kind"),
+                "a path point type this test does not compare yet",
+            ),
         }
     }
     let wraps = arr(&t["wraps"]);
@@ -1311,13 +1326,9 @@ fn check_force(c: &mut Check, m: &Model, f: &Force, t: &Value) {
                 &p["force_length_curve"],
             );
         }
-        // None of the reference models has these; their type and appliesForce are checked.
-        ForceKind::ExpressionBasedCoordinate(_)
-        | ForceKind::CoordinateActuator(_)
-        | ForceKind::PointActuator(_)
-        | ForceKind::TorqueActuator(_)
-        | ForceKind::HuntCrossley(_)
-        | ForceKind::ElasticFoundation(_) => {}
+        // Types none of the reference models has (actuators, expression and contact forces, and
+        // any the reader adds later): their type and appliesForce are checked above.
+        _ => {}
     }
     match (f.path(), t.get("path")) {
         (Some(path), Some(tp)) => check_path(c, m, &w, path, tp),
@@ -1404,6 +1415,12 @@ fn check_wrap_objects(c: &mut Check, m: &Model, r: &Value) {
                     &p["outer_radius"],
                 );
             }
+            // A shape the reader adds later: a mismatch, not a build error.
+            #[allow(unreachable_patterns)]
+            _ => c.fail(
+                format!("{w} shape"),
+                "a wrap shape this test does not compare yet",
+            ),
         }
     }
 }
@@ -1451,7 +1468,8 @@ fn check_markers_and_contact(c: &mut Check, m: &Model, r: &Value) {
             ContactShape::Mesh { filename, .. } => {
                 c.string(format!("{w} filename"), filename, &p["filename"])
             }
-            ContactShape::HalfSpace => {}
+            // Half-space, and any shape the reader adds later: type, frame and pose checked above.
+            _ => {}
         }
     }
 }
