@@ -546,6 +546,96 @@ def json_safe(x):
     return x
 
 
+def run_moment_arm_case(case):
+    """Ground + body b1 on a PinJoint about ground z through the origin (coordinate q); a path
+    from ground to b1 over one wrap object, optionally through a MovingPathPoint on b1 driven
+    by q. Records OpenSim's computeMomentArm(q) with the length and current path."""
+    m = osim.Model()
+    ground = m.getGround()
+    b1 = osim.Body("b1", 1.0, osim.Vec3(0), osim.Inertia(0.01, 0.01, 0.01))
+    m.addBody(b1)
+    pin = osim.PinJoint("pin", ground, osim.Vec3(0), osim.Vec3(0), b1, osim.Vec3(0), osim.Vec3(0))
+    m.addJoint(pin)
+    coord = pin.get_coordinates(0)
+    coord.setRangeMin(-3.0)
+    coord.setRangeMax(3.0)
+    bodies = [ground, b1]
+    wrap_objs = []
+    for w in case["wrap_objects"]:
+        o = make_wrap(w)
+        bodies[w["body"]].addWrapObject(o)
+        wrap_objs.append(o)
+    pa = osim.PathActuator()
+    pa.setName("pa")
+    m.addForce(pa)
+    gp = osim.GeometryPath.safeDownCast(pa.updPath())
+    for k, p in enumerate(case["points"]):
+        if p.get("kind", "fixed") == "fixed":
+            pa.addNewPathPoint("p%d" % k, bodies[p["body"]], osim.Vec3(*p["location"]))
+        else:
+            mp = osim.MovingPathPoint()
+            mp.setName("p%d" % k)
+            mp.setParentFrame(bodies[p["body"]])
+            fs = [osim.LinearFunction(a, b) for a, b in p["linear"]]
+            mp.set_x_location(fs[0])
+            mp.set_y_location(fs[1])
+            mp.set_z_location(fs[2])
+            mp.setXCoordinate(coord)
+            mp.setYCoordinate(coord)
+            mp.setZCoordinate(coord)
+            gp.updPathPointSet().adoptAndAppend(mp)
+    for pw in case["path_wraps"]:
+        gp.addPathWrap(wrap_objs[pw["wrap_object"]])
+    s = m.initSystem()
+    coord.setValue(s, case["q"][0], False)
+    m.realizePosition(s)
+    case["coordinate_ranges_used"] = [[coord.getRangeMin(), coord.getRangeMax()]]
+    poses = []
+    for b in bodies:
+        X = b.getTransformInGround(s)
+        R = X.R().toMat33()
+        poses.append({"rotation": [[R.get(i, j) for j in range(3)] for i in range(3)],
+                      "translation": vec(X.p())})
+    case["body_poses"] = poses
+    case["length"] = float(gp.getLength(s))
+    case["moment_arm"] = float(gp.computeMomentArm(s, coord))
+    cp = gp.getCurrentPath(s)
+    case["current_points"] = cp.getSize()
+    return case
+
+
+def moment_arm_cases(rng):
+    c = []
+    for k in range(24):
+        on_b1 = k % 2 == 1
+        kind = ["cylinder", "sphere", "torus"][k % 3] if k < 18 else "cylinder"
+        w = {"kind": kind, "name": "w0", "body": 1 if on_b1 else 0, "quadrant": "all",
+             "active": True, "translation": [0.0, 0.0, 0.0],
+             "xyz_body_rotation": [rng.uniform(-0.2, 0.2), rng.uniform(-0.2, 0.2), 0.0]}
+        if kind == "cylinder":
+            w.update(radius=rng.uniform(0.008, 0.015), length=0.2)
+        elif kind == "sphere":
+            w.update(radius=rng.uniform(0.008, 0.015))
+        else:
+            w.update(inner_radius=0.005, outer_radius=0.03,
+                     xyz_body_rotation=[math.pi / 2, 0.0, 0.0])
+        pts = [{"body": 0, "location": [-0.08, rng.uniform(0.0, 0.01), rng.uniform(-0.01, 0.01)]}]
+        if k >= 12:
+            pts.append({"kind": "moving", "body": 1,
+                        "linear": [[rng.uniform(-0.02, 0.02), 0.06],
+                                   [rng.uniform(-0.02, 0.02), 0.005],
+                                   [rng.uniform(-0.01, 0.01), 0.0]]})
+        else:
+            pts.append({"body": 1, "location": [0.07, rng.uniform(0.0, 0.01), rng.uniform(-0.01, 0.01)]})
+        case = {"name": "moment_arm_%02d_%s%s%s" % (k, kind, "_onb1" if on_b1 else "",
+                                                   "_moving" if k >= 12 else ""),
+                "points": pts, "wrap_objects": [w],
+                "path_wraps": [{"wrap_object": 0, "method": "hybrid", "range": [-1, -1]}],
+                "q": [rng.uniform(-0.6, 0.6)]}
+        c.append(run_moment_arm_case(case))
+    return c
+
+
 def shared_models_dir():
     d = os.environ.get("HANDSIM_SHARED_MODELS", os.path.join("..", "shared", "models"))
     return d if os.path.isdir(d) else None
@@ -728,6 +818,12 @@ def main():
     write("torus", torus_cases(random.Random(3)) + special_torus(random.Random(13)))
     write("multi", multi_cases(random.Random(4)) + special_multi(random.Random(14)))
     write("multi_ellipsoid", multi_ellipsoid_cases(random.Random(5)))
+    cases = moment_arm_cases(random.Random(6))
+    with open(os.path.join(OUT, "multi_moment_arm.json"), "w") as f:
+        json.dump(json_safe({"generator": "tools/oracle/wrap_cases.py",
+                             "opensim": osim.__version__, "cases": cases}),
+                  f, sort_keys=True, indent=1, allow_nan=False)
+        f.write("\n")
     write_models()
 
 
