@@ -194,12 +194,15 @@ impl Check {
         }
     }
 
-    /// Informational text (credits, publications): a difference is printed as a note only, since
-    /// nothing computed depends on it (semantics notes §1.2).
-    fn info_text(&mut self, what: impl Display, ours: &str, theirs: &Value) {
-        if theirs.as_str() != Some(ours) {
-            self.notes
-                .push(format!("{what}: reader {ours:?} vs OpenSim {theirs}"));
+    /// Informational text (credits, publications), recorded by the oracle as its length in
+    /// characters only (third-party models keep their licence text there): a difference is
+    /// printed as a note, not a failure, since nothing computed depends on it (semantics §1.2).
+    fn info_text(&mut self, what: impl Display, ours: &str, theirs_length: &Value) {
+        let n = ours.chars().count() as i64;
+        if theirs_length.as_i64() != Some(n) {
+            self.notes.push(format!(
+                "{what}: reader text has {n} characters, OpenSim's {theirs_length}"
+            ));
         }
     }
 
@@ -452,8 +455,8 @@ fn check_model_header(c: &mut Check, m: &Model, r: &Value) {
     );
     c.nums("gravity", &m.gravity, &r["gravity"]);
     let p = &r["properties"];
-    c.info_text("credits", &m.credits, &p["credits"]);
-    c.info_text("publications", &m.publications, &p["publications"]);
+    c.info_text("credits", &m.credits, &p["credits_length"]);
+    c.info_text("publications", &m.publications, &p["publications_length"]);
     c.string("length_units", &m.length_units, &p["length_units"]);
     c.string("force_units", &m.force_units, &p["force_units"]);
     c.num(

@@ -483,6 +483,16 @@ def dump_wrap_object(w):
     }
 
 
+def model_props(model):
+    """Model value properties; the free-text `credits` and `publications` (which in third-party
+    models hold their authors' licence text) are recorded by length only, in characters as
+    OpenSim holds them (OpenSim turns each run of whitespace in them into one space)."""
+    props = value_props(model, skip=("credits", "publications"))
+    for key in ("credits", "publications"):
+        props[key + "_length"] = len(PH.getValueString(model.getPropertyByName(key)))
+    return props
+
+
 def dump_model(path):
     model = osim.Model(path)
     state = model.initSystem()
@@ -549,7 +559,7 @@ def dump_model(path):
         "model_name": model.getName(),
         "document_version": doc_version,
         "gravity": vec(model.getGravity(), 3),
-        "properties": value_props(model),
+        "properties": model_props(model),
         "counts": counts,
         "ground": {
             "path": ground.getAbsolutePathString(),
