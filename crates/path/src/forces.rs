@@ -8,6 +8,10 @@
 //! generalized force (R_B ∂P/∂q)·(±T·e) (N·m/rad or N), since moving the point along the
 //! coordinate does work against the tension.
 //!
+//! A MovingPathPoint whose neighbours are all on its own body transmits no force and therefore
+//! no generalized force either, although the path length changes with its coordinate: OpenSim's
+//! moment arm then differs from −∂L/∂q (by 18 mm in one of the conformance cases). Reproduced.
+//!
 //! With T = 1 this is what the moment-arm computation needs: Q = Jᵀ·F + τ (Simbody's system
 //! Jacobian transpose applied to the point forces, plus these generalized forces), then
 //! MA = cᵀQ with the coupling vector c (see the simulator).
