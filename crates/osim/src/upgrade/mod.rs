@@ -22,10 +22,13 @@
 //!
 //! Numbers that OpenSim's upgrade moves from one element into a new one (inertia scalars, joint
 //! and linker offsets) are re-written with 6 significant digits, as OpenSim's C++ stream does;
-//! see [`tree::fmt_g6`]. Elements that only served display (VisibleObject, colours, display
-//! preferences) are left in place untouched: the typed reader ignores them.
+//! see [`tree::fmt_g6`]. A frame's 3.x `VisibleObject` becomes `attached_geometry` meshes (and,
+//! for displaced geometry, the offset frames OpenSim creates for it), because the typed model
+//! carries mesh names and frames; other display-only elements (colours, display preferences of
+//! paths and wrap objects) are left in place untouched: the typed reader ignores them.
 
 mod defaults;
+mod display;
 mod model;
 mod objects;
 pub(crate) mod tree;

@@ -65,6 +65,12 @@ fn upgrade_own(el: &mut Element, cx: &mut Cx) -> Result<(), UpgradeNote> {
     if t == "Body" && v < 30500 {
         body_inertia(el)?;
     }
+    if matches!(t, "Body" | "Ground" | "PhysicalOffsetFrame") && v < 30502 {
+        super::display::visible_object_to_geometry(el, v)?;
+    }
+    if v < 30506 {
+        geometry_to_components(el);
+    }
     if JOINT_TYPES.contains(&t) {
         joint(el, cx)?;
     }
@@ -172,6 +178,21 @@ fn body_inertia(el: &mut Element) -> Result<(), UpgradeNote> {
     let pos = el.pos;
     el.children.push(Element::with_text("inertia", text, pos));
     Ok(())
+}
+
+/// ModelComponent, Version < 30506: the `<geometry>` list (4.0 betas) → appended to
+/// `<components>` (created as the first child when missing).
+fn geometry_to_components(el: &mut Element) {
+    let Some(gi) = child_index(el, "geometry") else {
+        return;
+    };
+    let geometry = el.children.remove(gi);
+    if child_index(el, "components").is_none() {
+        el.children
+            .insert(0, Element::new("components", geometry.pos));
+    }
+    let components = el.child_mut("components").expect("just ensured");
+    components.children.extend(geometry.children);
 }
 
 /// Reads the optional 3-vector child `tag` of `el` (0 when absent) and removes it.
