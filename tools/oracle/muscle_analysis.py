@@ -91,6 +91,42 @@ def write_motion(model, state, path):
     return [c.getName() for c in cols], info
 
 
+def cross_check(coords, info):
+    """Re-poses the model at some frames through the API (Rotational columns deg -> rad, Coupled
+    and Translational as written, then assemble) and compares muscle lengths with what
+    AnalyzeTool wrote: proves the motion's unit convention is the one OpenSim applied (reading
+    the coupled wrist columns as degrees would move lengths by centimetres). The residual
+    (~2e-7 m) comes from AnalyzeTool's own path: GCV spline fit of q and its assembly."""
+    model = osim.Model(MODEL)
+    state = model.initSystem()
+    motion = osim.Storage(os.path.join(OUT, f"{NAME}.mot"))
+    lengths = osim.Storage(os.path.join(OUT, f"{NAME}_MuscleAnalysis_Length.sto"))
+    labels = lengths.getColumnLabels()
+    worst = 0.0
+    per_frame = []
+    frames = [0, N_FRAMES // 4, N_FRAMES // 2, N_FRAMES - 1]
+    cs = model.getCoordinateSet()
+    for r in frames:
+        row = motion.getStateVector(r).getData()
+        for j, name in enumerate(coords):
+            v = row.get(j)
+            if info[j]["unit_in_file"] == "deg":
+                v = math.radians(v)
+            cs.get(name).setValue(state, v, False)
+        model.assemble(state)
+        model.realizePosition(state)
+        ref = lengths.getStateVector(r).getData()
+        fw = 0.0
+        for k in range(1, labels.getSize()):
+            mu = model.getMuscles().get(labels.get(k))
+            fw = max(fw, abs(mu.getGeometryPath().getLength(state) - ref.get(k - 1)))
+        per_frame.append(fw)
+        worst = max(worst, fw)
+    if worst > 1e-5:
+        sys.exit(f"muscle_analysis.py: cross-check failed: length differs by {worst} m")
+    return {"frames": frames, "max_abs_length_difference_m": worst, "per_frame_m": per_frame}
+
+
 def main():
     t0 = time.time()
     os.makedirs(OUT, exist_ok=True)
@@ -160,6 +196,8 @@ def main():
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
+    check = cross_check(coords, info)
+
     with open(MODEL, "rb") as f:
         sha = hashlib.sha256(f.read()).hexdigest()
     record = {
@@ -172,6 +210,7 @@ def main():
         "columns": info,
         "setup": os.path.basename(setup),
         "kept_outputs": keep,
+        "cross_check": check,
         "analyze_tool": {
             "lowpass_cutoff_frequency": -1.0,
             "solve_for_equilibrium_for_auxiliary_states": False,
