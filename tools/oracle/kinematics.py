@@ -37,7 +37,9 @@ dependent coordinates), which a kinematic -dL/dq would not.
 Output: tests/reference/kinematics/<model>.json, one posture per line, floats by repr.
 The header records the model file's sha256, seed, counts and sampling ranges.
 
-Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/kinematics.py [arms|mobl|all]
+Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/kinematics.py [arms|mobl|all] [--check-inputs]
+      (--check-inputs: only verify, in about a second, that the committed outputs were made from
+      the current model files, seed, posture counts and OpenSim version; exit 1 if not)
 Env:  HANDSIM_SHARED_MODELS (default <repo>/../shared/models)
 """
 import hashlib
@@ -416,12 +418,49 @@ def run(key):
           f"{os.path.relpath(dest, REPO)}", file=sys.stderr)
 
 
+def check_inputs(key):
+    """Cheap check (no OpenSim run): the committed output was made from this model file, seed
+    and posture count. Returns a list of mismatches."""
+    dest = os.path.join(OUT, f"{key}.json")
+    if not os.path.exists(dest):
+        return [f"{os.path.relpath(dest, REPO)} missing"]
+    with open(dest) as f:
+        gen = json.load(f)["generator"]
+    path = os.path.join(MODELS_DIR, MODELS[key]["file"])
+    bad = []
+    if not os.path.exists(path):
+        print(f"SKIPPED: {path} not found (set HANDSIM_SHARED_MODELS)", file=sys.stderr)
+        return bad
+    if gen["model_sha256"] != sha256(path):
+        bad.append(f"{key}: model file changed (sha256 differs from the committed output)")
+    if gen["seed"] != SEED:
+        bad.append(f"{key}: seed {gen['seed']} in output, {SEED} in script")
+    if sum(gen["counts"].values()) != MODELS[key]["postures"]:
+        bad.append(f"{key}: {sum(gen['counts'].values())} postures in output, "
+                   f"{MODELS[key]['postures']} in script")
+    if gen["opensim_version"] != osim.GetVersion():
+        bad.append(f"{key}: made with OpenSim {gen['opensim_version']}, this is {osim.GetVersion()}")
+    return bad
+
+
 def main():
-    which = sys.argv[1] if len(sys.argv) > 1 else "all"
+    args = sys.argv[1:]
+    checking = "--check-inputs" in args
+    args = [a for a in args if a != "--check-inputs"]
+    which = args[0] if args else "all"
     keys = list(MODELS) if which == "all" else [which]
     for k in keys:
         if k not in MODELS:
             sys.exit(f"unknown model {k!r}; use one of {list(MODELS)} or all")
+    if checking:
+        bad = [b for k in keys for b in check_inputs(k)]
+        for b in bad:
+            print(f"kinematics.py --check-inputs: {b}", file=sys.stderr)
+        if bad:
+            sys.exit("regenerate with tools/oracle/kinematics.py and commit the result")
+        print(f"kinematics.py --check-inputs: {', '.join(keys)} match", file=sys.stderr)
+        return
+    for k in keys:
         run(k)
 
 
