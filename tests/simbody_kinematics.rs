@@ -376,3 +376,45 @@ fn function_based_general_axes_match_custom_joint_formula() {
     assert!(worst <= 1e-14, "transform error {worst}");
     assert!(worst_v <= 1e-8, "velocity error {worst_v}");
 }
+
+/// `reversed` (Simbody `Direction::Reverse`, OpenSim's reversed joints): the mobilizer is
+/// defined as if parent and child were swapped, X_FM(q) = X_MF,fwd(q)⁻¹. For a Pin about the
+/// common z axis that is rotation by −q: the body pose at q equals the forward pose at −q and
+/// ω = −u·z. Tolerance 1e-15 (a few roundings of O(1) numbers).
+#[test]
+fn reversed_pin_rotates_the_other_way() {
+    let x_pf = Transform {
+        rotation: body_xyz_rotation([0.1, 0.2, 0.3]),
+        translation: [0.0, 1.0, 0.0],
+    };
+    let x_bm = Transform::from_translation([0.0, 0.5, 0.0]);
+    let mk = |reversed| MultibodyDescription {
+        gravity: [0.0; 3],
+        bodies: vec![BodyDescription {
+            reversed,
+            ..body("p", BodyRef::Ground, x_pf, x_bm, Mobilizer::Pin)
+        }],
+        constraints: vec![],
+    };
+    let (fwd, rev) = (
+        System::build(&mk(false)).unwrap(),
+        System::build(&mk(true)).unwrap(),
+    );
+    let (mut a, mut b) = (fwd.default_state().unwrap(), rev.default_state().unwrap());
+    let (mut xa, mut xb, mut va, mut vb) = ([0.0; 12], [0.0; 12], [0.0; 6], [0.0; 6]);
+    for &q in &[0.3, -1.1, 2.0] {
+        a.set_q(&[-q]).unwrap();
+        a.set_u(&[-0.5]).unwrap();
+        b.set_q(&[q]).unwrap();
+        b.set_u(&[0.5]).unwrap();
+        fwd.realize(&mut a, Stage::Velocity).unwrap();
+        rev.realize(&mut b, Stage::Velocity).unwrap();
+        fwd.body_transforms(&a, &mut xa).unwrap();
+        rev.body_transforms(&b, &mut xb).unwrap();
+        fwd.body_velocities(&a, &mut va).unwrap();
+        rev.body_velocities(&b, &mut vb).unwrap();
+        for (p, r) in xa.iter().zip(&xb).chain(va.iter().zip(&vb)) {
+            assert!((p - r).abs() < 1e-15, "q={q}: {xa:?} vs {xb:?}");
+        }
+    }
+}

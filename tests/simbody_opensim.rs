@@ -11,8 +11,9 @@
 use std::sync::Arc;
 
 use handsim::simbody::{
-    body_xyz_rotation, AxisFunction, BodyDescription, BodyRef, ConstantFunction, LinearFunction,
-    Mobilizer, MultibodyDescription, SharedFunction, SpatialAxis, Stage, System, Transform,
+    body_xyz_rotation, AxisFunction, BodyDescription, BodyRef, ConstantFunction, CoordinateRef,
+    LinearFunction, Mobilizer, MultibodyDescription, SharedFunction, SpatialAxis, Stage, System,
+    Transform,
 };
 use serde_json::Value;
 
@@ -75,7 +76,8 @@ fn frame(translation: &Value, orientation: &Value) -> Transform {
 }
 
 /// Builds the oracle's model in Simbody's mobilized-body order (as OpenSim's graph maker).
-fn build(model: &Value) -> (System, Vec<usize>) {
+/// Returns the system, the body order and each coordinate's (name, CoordinateRef).
+fn build(model: &Value) -> (System, Vec<usize>, Vec<(String, CoordinateRef)>) {
     let bodies = model["bodies"].as_array().unwrap();
     let joints = model["joints"].as_array().unwrap();
     let mobod: Vec<usize> = model["mobilized_body_index"]
@@ -98,7 +100,8 @@ fn build(model: &Value) -> (System, Vec<usize>) {
         gravity: arr3(&model["gravity"]),
         ..Default::default()
     };
-    for &i in &order {
+    let mut coordinates = vec![];
+    for (k, &i) in order.iter().enumerate() {
         let b = &bodies[i];
         let name = b["name"].as_str().unwrap();
         let j = joints.iter().find(|j| j["child"] == name).unwrap();
@@ -108,6 +111,15 @@ fn build(model: &Value) -> (System, Vec<usize>) {
             .iter()
             .map(|c| c.as_str().unwrap())
             .collect();
+        for (m, c) in coords.iter().enumerate() {
+            coordinates.push((
+                c.to_string(),
+                CoordinateRef {
+                    body: k,
+                    mobility: m,
+                },
+            ));
+        }
         let mobilizer = match j["type"].as_str().unwrap() {
             "CustomJoint" => {
                 let axes: Vec<SpatialAxis> = model["custom_axes"]
@@ -149,7 +161,7 @@ fn build(model: &Value) -> (System, Vec<usize>) {
             reversed: false,
         });
     }
-    (System::build(&desc).expect("build"), order)
+    (System::build(&desc).expect("build"), order, coordinates)
 }
 
 #[test]
@@ -159,7 +171,13 @@ fn transforms_velocities_jacobian_and_mass_matrix_match_opensim() {
         "/tests/reference/simbody/opensim_cases.json"
     );
     let data: Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let (sys, order) = build(&data["model"]);
+    let (sys, order, coordinates) = build(&data["model"]);
+    let names: Vec<&str> = data["model"]["coordinate_names"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
     let nb = sys.num_bodies();
     let forces = data["model"]["body_forces"].as_array().unwrap();
     let mut body_forces = vec![0.0; 6 * nb];
@@ -179,7 +197,18 @@ fn transforms_velocities_jacobian_and_mass_matrix_match_opensim() {
             "q layout (incl. unused Euler-mode slots) as OpenSim"
         );
         st.set_q(&q).unwrap();
-        st.set_u(&nums(&case["u_state"])).unwrap();
+        let u = nums(&case["u_state"]);
+        st.set_u(&u).unwrap();
+        // Our per-mobilizer q/u index ranges place every OpenSim coordinate exactly.
+        let (values, speeds) = (
+            nums(&case["coordinate_values"]),
+            nums(&case["coordinate_speeds"]),
+        );
+        for (n, c) in &coordinates {
+            let k = names.iter().position(|m| m == n).unwrap();
+            assert_eq!(q[sys.q_index(*c).unwrap()], values[k], "q of {n}");
+            assert_eq!(u[sys.u_index(*c).unwrap()], speeds[k], "u of {n}");
+        }
         sys.realize(&mut st, Stage::Velocity).unwrap();
         sys.body_transforms(&st, &mut xf).unwrap();
         sys.body_velocities(&st, &mut vel).unwrap();

@@ -114,6 +114,10 @@ fn run(sys: &System, seed: u64) -> Vec<u64> {
 /// regardless of which thread runs them.
 #[test]
 fn threads_with_own_states_give_bit_identical_results() {
+    fn send_sync<T: Send + Sync>() {}
+    fn send<T: Send>() {}
+    send_sync::<System>();
+    send::<handsim::simbody::State>();
     let sys = Arc::new(System::build(&chain()).unwrap());
     let seeds: Vec<u64> = (1..=8)
         .map(|k| 0x9E3779B97F4A7C15u64.wrapping_mul(k))

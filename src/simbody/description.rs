@@ -139,8 +139,10 @@ pub struct BodyDescription {
     pub x_bm: Transform,
     /// The mobilizer.
     pub mobilizer: Mobilizer,
-    /// Simbody `Direction::Reverse`: coordinates defined as if parent and child were swapped
-    /// (OpenSim reversed joints).
+    /// Simbody `Direction::Reverse`: coordinates defined as if parent and child were swapped,
+    /// X_FM(q) = X_MF,forward(q)⁻¹. For an OpenSim joint the graph maker reversed, the caller
+    /// also swaps the frames (x_pf = the joint's child frame on this body's parent, ...) exactly
+    /// as OpenSim's `Joint::createMobilizedBody` does; this flag only sets the direction.
     pub reversed: bool,
 }
 

@@ -180,6 +180,8 @@ def main():
             matter.calcM(state, M)
             nu = state.getNU()
             cases.append({
+                "coordinate_values": [coords.get(n).getValue(state) for n in names],
+                "coordinate_speeds": [coords.get(n).getSpeedValue(state) for n in names],
                 "q_state": [state.getQ().get(i) for i in range(state.getNQ())],
                 "u_state": [state.getU().get(i) for i in range(nu)],
                 "transforms": transforms,
