@@ -22,7 +22,10 @@ import sys
 
 import opensim as osim
 
-OUT = os.path.join("tests", "reference", "wrap")
+# WRAP_CASES_OUT / WRAP_CASES_POSTURES: write elsewhere / use more real-model postures (for a
+# larger local check; the committed files use the defaults).
+OUT = os.environ.get("WRAP_CASES_OUT", os.path.join("tests", "reference", "wrap"))
+MODEL_POSTURES = int(os.environ.get("WRAP_CASES_POSTURES", "12"))
 QUADRANTS = ["all", "+x", "-x", "+y", "-y", "+z", "-z"]
 
 
@@ -786,8 +789,8 @@ def write_models():
         print("SKIPPED real-model path cases: shared models not found "
               "(set HANDSIM_SHARED_MODELS)", file=sys.stderr)
         return
-    for name, rel, n, seed in (("arms", "arms/Hand_Wrist_Model_for_development.osim", 12, 21),
-                               ("mobl", "mobl/MOBL_ARMS_41.osim", 12, 22)):
+    for name, rel, n, seed in (("arms", "arms/Hand_Wrist_Model_for_development.osim", MODEL_POSTURES, 21),
+                               ("mobl", "mobl/MOBL_ARMS_41.osim", MODEL_POSTURES, 22)):
         doc = real_model_paths(os.path.join(d, rel), n, random.Random(seed))
         doc["generator"] = "tools/oracle/wrap_cases.py"
         doc["opensim"] = osim.__version__

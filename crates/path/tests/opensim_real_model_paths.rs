@@ -6,6 +6,9 @@
 //! MovingPathPoints (their locations and ∂P/∂q are taken from OpenSim at each posture, so the
 //! function types are not under test here).
 //!
+//! Set `HANDSIM_WRAP_REFERENCE_DIR` to run it on a larger set made with
+//! `WRAP_CASES_OUT=dir WRAP_CASES_POSTURES=200 python tools/oracle/wrap_cases.py`.
+//!
 //! Tolerance: 1e-7 m on length and wrap points, 1e-7 m/s on lengthening speed — the target
 //! agreement for real models. Cylinder/sphere/torus paths agree at rounding level; ellipsoid
 //! wraps depend on the iterative ellipsoid solver (see `wrap::ellipsoid`).
@@ -106,10 +109,10 @@ fn wrap_object(w: &Value) -> WrapObject {
 }
 
 fn check_model(file: &str) {
-    let path = format!(
-        "{}/../../tests/reference/wrap/{file}",
-        env!("CARGO_MANIFEST_DIR")
-    );
+    // HANDSIM_WRAP_REFERENCE_DIR: read a larger locally generated set instead (see the script).
+    let dir = std::env::var("HANDSIM_WRAP_REFERENCE_DIR")
+        .unwrap_or_else(|_| format!("{}/../../tests/reference/wrap", env!("CARGO_MANIFEST_DIR")));
+    let path = format!("{dir}/{file}");
     let Ok(text) = std::fs::read_to_string(&path) else {
         println!("SKIPPED: {path} not found (generate it with tools/oracle/wrap_cases.py)");
         return;
@@ -299,8 +302,7 @@ fn check_model(file: &str) {
         }
     }
     println!(
-        "{file}: {:.1} µs per path evaluation (length + speed, first call of a fresh workspace, \
-         test profile)",
+        "{file}: {:.1} µs per path evaluation (length + speed, fresh workspace, this build)",
         elapsed.as_secs_f64() * 1e6 / n_evals as f64
     );
     println!(
