@@ -1,6 +1,6 @@
 //! Upgrades older OpenSim document layouts (2.x and 3.x, Versions 20000–30516) and early 4.x
 //! documents (40000–40599) to the layout of a Version 40600 document, on the XML tree, so that
-//! the typed reader only ever sees one layout.
+//! the typed reader only ever sees one layout. Entry point: [`upgrade_model`].
 //!
 //! # How OpenSim does it, and how we do it
 //! OpenSim upgrades while it deserializes: `Model::updateFromXMLNode` first restructures the
@@ -9,23 +9,28 @@
 //! (`Body`, `Joint`, `CustomJoint`, `Coordinate`, the path points, `ContactGeometry`, `Force`,
 //! `Muscle`, `Constraint`, `Controller`, `TwoFrameLinker`, …, and finally `Component`, which
 //! fixes names and the connector/socket syntax). We do the same steps, in the same order, on the
-//! [`Element`] tree:
+//! [`Element`] tree (one private module per stage):
 //!
-//! 1. type renames (`NaturalCubicSpline`→`SimmSpline`, `MusclePoint`→`PathPoint`, …, see
-//!    [`tree::TYPE_RENAMES`]);
-//! 2. the model-level restructuring ([`model`]);
+//! 1. type renames accepted by OpenSim 4.6 (`NaturalCubicSpline`/`natCubicSpline`→`SimmSpline`,
+//!    `MusclePoint`→`PathPoint`, `MuscleViaPoint`→`ConditionalPathPoint`,
+//!    `MovingMusclePoint`→`MovingPathPoint`, `MusclePointSet`→`PathPointSet`,
+//!    `MuscleWrap(Set)`→`PathWrap(Set)`, `ActuatorSet`→`ForceSet`,
+//!    `GeneralizedForce`→`CoordinateActuator`, `Force`→`PointActuator`,
+//!    `Torque`→`TorqueActuator`, `Schutte1993Muscle`/`Delp1990Muscle`→`*_Deprecated`);
+//! 2. the model-level restructuring (`model.rs`);
 //! 3. a walk over the model in OpenSim's property order (`components`, `Ground`, `BodySet`,
 //!    `JointSet`, `ConstraintSet`, `MarkerSet`, `ForceSet`, …) applying each object's own steps
-//!    and then the component steps, parent before children ([`objects`]);
-//! 4. the legacy `<defaults>` block ([`defaults`]);
+//!    and then the component steps, parent before children (`objects.rs`, `display.rs`);
+//! 4. the legacy `<defaults>` block (`defaults.rs`, which documents the merge);
 //! 5. controllers' `actuator_list` → `socket_actuators` (Version 40600).
 //!
 //! Numbers that OpenSim's upgrade moves from one element into a new one (inertia scalars, joint
-//! and linker offsets) are re-written with 6 significant digits, as OpenSim's C++ stream does;
-//! see [`tree::fmt_g6`]. A frame's 3.x `VisibleObject` becomes `attached_geometry` meshes (and,
-//! for displaced geometry, the offset frames OpenSim creates for it), because the typed model
-//! carries mesh names and frames; other display-only elements (colours, display preferences of
-//! paths and wrap objects) are left in place untouched: the typed reader ignores them.
+//! and linker offsets, display-geometry frames) are re-written with **6 significant digits**, as
+//! OpenSim's C++ stream does (`0.0123456789` → `0.0123457`), so the upgraded model equals what
+//! OpenSim loads. A frame's 3.x `VisibleObject` becomes `attached_geometry` meshes (and, for
+//! displaced geometry, the offset frames OpenSim creates for it), because the typed model carries
+//! mesh names and frames; other display-only elements (colours, display preferences of paths and
+//! wrap objects) are left in place untouched: the typed reader ignores them.
 
 mod defaults;
 mod display;
