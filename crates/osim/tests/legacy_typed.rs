@@ -13,59 +13,21 @@
 //!   file the raw ones. We check the print's values are those fix-ups, then compare the rest.
 //!
 //! OpenSim's print keeps the `<defaults>` block and omits every property whose value came from a
-//! default, so the print only reads right with the defaults applied: the test runs the print
-//! through `upgrade_model` (which applies `<defaults>` at every version) before typing it.
+//! default, so the print only reads right with the defaults applied: the reader runs
+//! `upgrade_model` (which applies `<defaults>` at every version) on every document.
 
 use std::path::{Path, PathBuf};
 
-use handsim_osim::upgrade::upgrade_model;
-use handsim_osim::xml::{self, Element};
-use handsim_osim::{read, read_str, ForceKind, Model, ReadOptions};
+use handsim_osim::{read, ForceKind, Model, ReadOptions};
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-/// Writes an element tree back as XML text (escaping text and attribute values).
-fn write_xml(el: &Element, out: &mut String) {
-    fn esc(s: &str, attr: bool) -> String {
-        let mut o = String::with_capacity(s.len());
-        for c in s.chars() {
-            match c {
-                '&' => o.push_str("&amp;"),
-                '<' => o.push_str("&lt;"),
-                '>' => o.push_str("&gt;"),
-                '"' if attr => o.push_str("&quot;"),
-                c => o.push(c),
-            }
-        }
-        o
-    }
-    out.push('<');
-    out.push_str(&el.name);
-    for (k, v) in &el.attributes {
-        out.push_str(&format!(" {k}=\"{}\"", esc(v, true)));
-    }
-    out.push('>');
-    out.push_str(&esc(&el.text, false));
-    for c in &el.children {
-        write_xml(c, out);
-    }
-    out.push_str(&format!("</{}>", el.name));
-}
-
-/// Reads OpenSim's print `path` with its `<defaults>` applied (see the module doc).
+/// Reads OpenSim's print `path` (its `<defaults>` are applied by the reader, see the module
+/// doc).
 fn read_print(path: &Path) -> Model {
-    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let doc = xml::parse(&bytes, path).unwrap_or_else(|e| panic!("{e}"));
-    let version: u32 = doc.root.attr("Version").expect("Version").parse().unwrap();
-    let mut model = doc.root.children[0].clone();
-    let notes = upgrade_model(&mut model, version).unwrap_or_else(|e| panic!("{e}"));
-    assert!(notes.is_empty(), "{notes:?}");
-    let mut text = format!("<OpenSimDocument Version=\"{version}\">");
-    write_xml(&model, &mut text);
-    text.push_str("</OpenSimDocument>");
-    read_str(&text, &path.display().to_string(), &ReadOptions::default())
+    read(path, &ReadOptions::default())
         .unwrap_or_else(|e| panic!("{e}"))
         .model
 }
