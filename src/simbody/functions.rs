@@ -102,7 +102,7 @@ impl AxisFunction for CouplerResidual {
 }
 
 /// All functions of one system, owned by Rust and read (never written) by the C++ callbacks.
-pub struct FunctionTable {
+pub(crate) struct FunctionTable {
     pub(crate) functions: Vec<SharedFunction>,
 }
 

@@ -20,7 +20,7 @@ pub use description::{
 };
 pub use error::SimbodyError;
 pub use functions::{
-    AxisFunction, ConstantFunction, CouplerResidual, FunctionTable, LinearFunction, SharedFunction,
+    AxisFunction, ConstantFunction, CouplerResidual, LinearFunction, SharedFunction,
 };
 pub use system::{
     add_point_force, body_xyz_rotation, pose, AssemblySpec, ConstraintForces, MobilityRange,
