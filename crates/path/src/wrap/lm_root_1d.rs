@@ -183,6 +183,29 @@ fn lmpar_1d(r: f64, d: f64, qtb: f64, delta: f64, par: &mut f64) -> f64 {
     }
 }
 
+/// MINPACK `qrsolv` for n = 1: solves (r² + dd²) x = r qtb with one Givens rotation that
+/// eliminates `dd` against `r`; returns x and the rotated diagonal (|·| = sqrt(r² + dd²)).
+fn qrsolv_1d(r: f64, dd: f64, qtb: f64) -> (f64, f64) {
+    let mut rkk = r;
+    let mut wa = qtb;
+    if dd != 0.0 {
+        let (sin, cos) = if rkk.abs() < dd.abs() {
+            let cotan = rkk / dd;
+            let sin = 0.5 / (0.25 + 0.25 * cotan * cotan).sqrt();
+            (sin, sin * cotan)
+        } else {
+            let tan = dd / rkk;
+            let cos = 0.5 / (0.25 + 0.25 * tan * tan).sqrt();
+            (cos * tan, cos)
+        };
+        rkk = cos * rkk + sin * dd;
+        wa = cos * wa;
+    }
+    let sdiag = rkk;
+    let x = if sdiag == 0.0 { 0.0 } else { wa / sdiag };
+    (x, sdiag)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
