@@ -157,13 +157,8 @@ fn lmpar_1d(r: f64, d: f64, qtb: f64, delta: f64, par: &mut f64) -> f64 {
         if *par == 0.0 {
             *par = DWARF.max(0.001 * paru);
         }
-        let dd = par.sqrt() * d;
-        let sdiag = (r * r + dd * dd).sqrt();
-        x = if sdiag == 0.0 {
-            0.0
-        } else {
-            r * qtb / (sdiag * sdiag)
-        };
+        let (xx, sdiag) = qrsolv_1d(r, par.sqrt() * d, qtb);
+        x = xx;
         dxnorm = (d * x).abs();
         let fp_old = fp;
         fp = dxnorm - delta;
@@ -199,7 +194,7 @@ fn qrsolv_1d(r: f64, dd: f64, qtb: f64) -> (f64, f64) {
             (cos * tan, cos)
         };
         rkk = cos * rkk + sin * dd;
-        wa = cos * wa;
+        wa *= cos;
     }
     let sdiag = rkk;
     let x = if sdiag == 0.0 { 0.0 } else { wa / sdiag };
