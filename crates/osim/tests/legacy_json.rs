@@ -184,15 +184,12 @@ fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
 }
 
-fn load(stem: &str) -> (Model, J) {
-    let model = read(
-        repo().join(format!("models/legacy/{stem}.osim")),
-        &ReadOptions::default(),
-    )
-    .unwrap_or_else(|e| panic!("{e}"))
-    .model;
-    let text = std::fs::read_to_string(repo().join(format!("tests/reference/legacy/{stem}.json")))
-        .expect("run tools/oracle/legacy.py");
+fn load(model: &Path, dump: &Path) -> (Model, J) {
+    let model = read(model, &ReadOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"))
+        .model;
+    let text = std::fs::read_to_string(dump)
+        .unwrap_or_else(|e| panic!("{}: {e} (run tools/oracle/legacy.py)", dump.display()));
     let json = P {
         s: text.as_bytes(),
         i: 0,
@@ -215,7 +212,15 @@ impl Check {
 }
 
 fn compare(stem: &str) -> usize {
-    let (m, j) = load(stem);
+    compare_files(
+        stem,
+        &repo().join(format!("models/legacy/{stem}.osim")),
+        &repo().join(format!("tests/reference/legacy/{stem}.json")),
+    )
+}
+
+fn compare_files(stem: &str, model: &Path, dump: &Path) -> usize {
+    let (m, j) = load(model, dump);
     let mut c = Check {
         n: 0,
         what: stem.to_string(),
@@ -603,4 +608,21 @@ fn elbow2x_20301_matches_opensims_view() {
     let n = compare("elbow2x_20301");
     println!("elbow2x_20301: {n} quantities equal to OpenSim's");
     assert!(n > 50, "only {n} comparisons");
+}
+
+/// Other legacy files (e.g. third-party 3.x models that cannot be committed) can be checked the
+/// same way: `HANDSIM_LEGACY_EXTRA="a.osim=a.json;b.osim=b.json"`, each JSON written by
+/// `model_reference.dump_model` (see tools/oracle/legacy.py). Without the variable the test only
+/// says it has nothing to do.
+#[test]
+fn extra_legacy_models_match_opensims_view() {
+    let Ok(list) = std::env::var("HANDSIM_LEGACY_EXTRA") else {
+        println!("HANDSIM_LEGACY_EXTRA not set: no extra legacy models to compare");
+        return;
+    };
+    for pair in list.split(';').filter(|p| !p.is_empty()) {
+        let (model, dump) = pair.split_once('=').expect("model.osim=dump.json");
+        let n = compare_files(model, Path::new(model), Path::new(dump));
+        println!("{model}: {n} quantities equal to OpenSim's");
+    }
 }

@@ -75,12 +75,18 @@ fn describe_difference(a: &Model, b: &Model) -> String {
 }
 
 fn check_model(stem: &str) {
-    let legacy_path = repo().join(format!("models/legacy/{stem}.osim"));
-    let print_path = repo().join(format!("tests/reference/legacy/{stem}.4x.osim"));
-    let legacy = read(&legacy_path, &ReadOptions::default())
+    check_files(
+        stem,
+        &repo().join(format!("models/legacy/{stem}.osim")),
+        &repo().join(format!("tests/reference/legacy/{stem}.4x.osim")),
+    );
+}
+
+fn check_files(stem: &str, legacy_path: &Path, print_path: &Path) {
+    let legacy = read(legacy_path, &ReadOptions::default())
         .unwrap_or_else(|e| panic!("{e}"))
         .model;
-    let mut printed = read_print(&print_path);
+    let mut printed = read_print(print_path);
     align(&legacy, &mut printed);
     if legacy != printed {
         panic!(
@@ -103,4 +109,20 @@ fn linkage3x_30000_equals_opensims_rewrite() {
 #[test]
 fn elbow2x_20301_equals_opensims_rewrite() {
     check_model("elbow2x_20301");
+}
+
+/// Other legacy files (e.g. third-party 3.x models that cannot be committed) and OpenSim's prints
+/// of them: `HANDSIM_LEGACY_EXTRA_PRINTS="a.osim=a.4x.osim;…"`. Without the variable the test only
+/// says it has nothing to do.
+#[test]
+fn extra_legacy_models_equal_opensims_rewrite() {
+    let Ok(list) = std::env::var("HANDSIM_LEGACY_EXTRA_PRINTS") else {
+        println!("HANDSIM_LEGACY_EXTRA_PRINTS not set: no extra legacy models to compare");
+        return;
+    };
+    for pair in list.split(';').filter(|p| !p.is_empty()) {
+        let (model, print) = pair.split_once('=').expect("model.osim=print.osim");
+        check_files(model, Path::new(model), Path::new(print));
+        println!("{model}: typed model equals OpenSim's rewrite");
+    }
 }

@@ -45,7 +45,54 @@ pub(crate) fn upgrade_model_tree(model: &mut Element, cx: &mut Cx) -> Result<(),
     if cx.snapshot.is_none() {
         cx.snapshot = Some(model.clone());
     }
+    if cx.version < 40000 {
+        unique_sibling_names(model, cx);
+    }
     Ok(())
+}
+
+/// OpenSim's `Component::finalizeFromProperties` renames a component whose name repeats among
+/// the immediate subcomponents of its owner: the first keeps the name, later ones become
+/// `name_0`, `name_1`, … (the first not yet taken). It does so at every version, but in pre-4.0
+/// documents the duplicates come mostly from the upgrade itself (nameless path wraps all become
+/// `pathwrap`), so for those documents it is done here. Immediate subcomponents are the
+/// components reached from a component through non-component elements only (`objects`,
+/// `PathPointSet`, `frames`, …).
+fn unique_sibling_names(el: &mut Element, cx: &mut Cx) {
+    fn immediate<'a>(el: &'a mut Element, out: &mut Vec<&'a mut Element>) {
+        for c in &mut el.children {
+            if is_component(&c.name) {
+                out.push(c);
+            } else {
+                immediate(c, out);
+            }
+        }
+    }
+    let mut subs: Vec<&mut Element> = Vec::new();
+    immediate(el, &mut subs);
+    let mut taken: std::collections::HashSet<String> = std::collections::HashSet::new();
+    for sub in subs {
+        let name = sub.name_attr().to_string();
+        let mut unique = name.clone();
+        let mut count = 0;
+        while taken.contains(&unique) {
+            unique = format!("{name}_{count}");
+            count += 1;
+        }
+        if unique != name {
+            cx.note(
+                sub.pos,
+                format!(
+                    "{} name '{name}' repeats among its siblings; renamed '{unique}' (as OpenSim \
+                     does)",
+                    sub.name
+                ),
+            );
+            sub.set_attr("name", unique.clone());
+        }
+        taken.insert(unique);
+        unique_sibling_names(sub, cx);
+    }
 }
 
 /// Upgrades `el` and everything below it.

@@ -283,7 +283,8 @@ fn forces_muscles_and_names() {
         .iter()
         .map(|w| w.name_attr())
         .collect();
-    assert_eq!(wraps, ["pathwrap", "pathwrap"]);
+    // Duplicates are renamed as OpenSim does at finalize: the first keeps the name.
+    assert_eq!(wraps, ["pathwrap", "pathwrap_0"]);
     assert_eq!(at(&m, "ForceSet").name_attr(), "forceset");
 }
 
