@@ -433,6 +433,17 @@ def special_cylinder(rng):
     for k, d in enumerate([1e-7, -1e-7, 1e-4, -1e-4]):
         c.append(ground_case(rng, "special_cyl_near_tangent_%d" % k, [cyl()],
                              [fixed([-0.1, 0.02 + d, 0.01]), fixed([0.1, 0.02 + d, -0.01])]))
+    # Long wraps whose signed angle was negative: OpenSim's 2*pi - theta exceeds a full turn
+    # (found by search).
+    over = [("+y", [0.0424337249760317, -0.07520011620751366, 0.02671921482743423],
+             [0.00592509333297885, -0.03588848254556245, -0.028753084314455335]),
+            ("-x", [0.06344871397491568, 0.02364210298288798, -0.008142131401766664],
+             [0.006721512710988212, 0.02892598302387796, -0.013304972916448637]),
+            ("+z", [0.04042500286027762, -0.026928959763282984, 0.0055104484530607185],
+             [0.05343253003178251, 0.04113259090871502, -0.023958009676298388])]
+    for k, (q, a, b) in enumerate(over):
+        c.append(ground_case(rng, "special_cyl_over_full_turn_%d_%s" % (k, q), [cyl(quadrant=q)],
+                             [fixed(a), fixed(b)]))
     c.append(ground_case(rng, "special_cyl_inside", [cyl()],
                          [fixed([-0.1, 0.0, 0.0]), fixed([0.01, 0.0, 0.0])]))
     c.append(ground_case(rng, "special_cyl_inactive_object", [cyl(active=False)],
