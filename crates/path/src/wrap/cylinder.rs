@@ -20,8 +20,9 @@
 //! 5. An apex on the cylinder is found on the bisector of the two radial directions at the axial
 //!    foot of the chord point with parameter |P1 − p1|/(|P1 − p1| + |P2 − p2|); r1 and r2 slide
 //!    along their tangency lines (parallel to z) onto the plane through P1, P2 and the apex.
-//! 6. Surface path = helix from r1 to r2: θ = signed angle between their radial vectors
-//!    (2π − θ for a long wrap), length = sqrt((R θ)² + Δz²).
+//! 6. Surface path = helix from r1 to r2: θ = signed angle (atan2, in (−π, π]) between their
+//!    radial vectors, 2π − θ for a long wrap, length = sqrt((R θ)² + Δz²). A long wrap with a
+//!    negative θ therefore goes more than a full turn round (OpenSim does; reproduced).
 //! 7. Only when `refine_tangents` (the path has more than one PathWrap, OpenSim `singleWrap`
 //!    false) and the helix is at least 4 mm long (two 2 mm display segments), r1/r2 are moved
 //!    1.5× towards the point that makes the incoming line tangent to the helix until the angles
