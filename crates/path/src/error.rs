@@ -11,6 +11,14 @@ pub enum PathError {
     /// A quadrant axis index above 2.
     #[error("wrap quadrant axis index {0} is not 0 (x), 1 (y) or 2 (z)")]
     BadQuadrant(usize),
+    /// An OpenSim keyword that OpenSim itself would reject.
+    #[error("{what} {name:?} is not one OpenSim accepts")]
+    BadName {
+        /// Which property.
+        what: &'static str,
+        /// The value given.
+        name: String,
+    },
     /// A non-finite number in the definition.
     #[error("non-finite value in {0}")]
     NonFinite(String),

@@ -362,3 +362,17 @@ fn conditional_point_range_tolerance() {
     };
     assert!(!none.is_active(&[0.0]));
 }
+
+/// OpenSim's spellings of quadrants and methods.
+#[test]
+fn opensim_names() {
+    assert_eq!(Quadrant::from_opensim("Y").unwrap(), Quadrant::Positive(1));
+    assert_eq!(Quadrant::from_opensim("-z").unwrap(), Quadrant::Negative(2));
+    assert_eq!(Quadrant::from_opensim("Unassigned").unwrap(), Quadrant::All);
+    assert!(Quadrant::from_opensim("xy").is_err());
+    assert_eq!(
+        WrapMethod::from_opensim("MIDPOINT").unwrap(),
+        WrapMethod::Midpoint
+    );
+    assert!(WrapMethod::from_opensim("fan").is_err());
+}

@@ -53,20 +53,6 @@ fn v3(v: &Value) -> Vector3<f64> {
     Vector3::new(num(&v[0]), num(&v[1]), num(&v[2]))
 }
 
-/// OpenSim's quadrant names (WrapObject::extendFinalizeFromProperties).
-fn quadrant(s: &str) -> Quadrant {
-    match s {
-        "-x" | "-X" => Quadrant::Negative(0),
-        "x" | "+x" | "X" | "+X" => Quadrant::Positive(0),
-        "-y" | "-Y" => Quadrant::Negative(1),
-        "y" | "+y" | "Y" | "+Y" => Quadrant::Positive(1),
-        "-z" | "-Z" => Quadrant::Negative(2),
-        "z" | "+z" | "Z" | "+Z" => Quadrant::Positive(2),
-        "all" | "ALL" | "All" | "Unassigned" => Quadrant::All,
-        other => panic!("quadrant {other}"),
-    }
-}
-
 /// A location component frozen at one posture: OpenSim's value and derivative there.
 struct Frozen(f64, f64);
 
@@ -102,7 +88,7 @@ fn wrap_object(w: &Value) -> WrapObject {
         w["body"].as_u64().unwrap() as usize,
         v3(&w["xyz_body_rotation"]),
         v3(&w["translation"]),
-        quadrant(w["quadrant"].as_str().unwrap()),
+        Quadrant::from_opensim(w["quadrant"].as_str().unwrap()).unwrap(),
         w["active"].as_bool().unwrap(),
     )
     .unwrap()
@@ -227,11 +213,7 @@ fn check_model(file: &str) {
                 .iter()
                 .map(|pw| PathWrap {
                     wrap_object: pw["wrap_object"].as_u64().unwrap() as usize,
-                    method: match pw["method"].as_str().unwrap().to_lowercase().as_str() {
-                        "midpoint" => WrapMethod::Midpoint,
-                        "axial" => WrapMethod::Axial,
-                        _ => WrapMethod::Hybrid,
-                    },
+                    method: WrapMethod::from_opensim(pw["method"].as_str().unwrap()).unwrap(),
                     range: [
                         pw["range"][0].as_i64().unwrap() as i32,
                         pw["range"][1].as_i64().unwrap() as i32,

@@ -17,6 +17,47 @@ pub enum Quadrant {
     Negative(usize),
 }
 
+impl Quadrant {
+    /// Parses OpenSim's `quadrant` property as `WrapObject::extendFinalizeFromProperties` does:
+    /// `x`/`+x`/`X`/`+X`, `-x`/`-X` (same for y, z), `all`/`ALL`/`All`, and `Unassigned` (the
+    /// default) as [`Quadrant::All`]; anything else is an error (OpenSim refuses the model).
+    pub fn from_opensim(name: &str) -> Result<Quadrant, crate::PathError> {
+        Ok(match name {
+            "-x" | "-X" => Quadrant::Negative(0),
+            "x" | "+x" | "X" | "+X" => Quadrant::Positive(0),
+            "-y" | "-Y" => Quadrant::Negative(1),
+            "y" | "+y" | "Y" | "+Y" => Quadrant::Positive(1),
+            "-z" | "-Z" => Quadrant::Negative(2),
+            "z" | "+z" | "Z" | "+Z" => Quadrant::Positive(2),
+            "all" | "ALL" | "All" | "Unassigned" => Quadrant::All,
+            other => {
+                return Err(crate::PathError::BadName {
+                    what: "wrap quadrant",
+                    name: other.to_string(),
+                })
+            }
+        })
+    }
+}
+
+impl WrapMethod {
+    /// Parses OpenSim's `PathWrap` `method` as `PathWrap::extendConnectToModel` does: `hybrid`,
+    /// `midpoint`, `axial` (each also Capitalised or UPPER case), `Unassigned` = hybrid.
+    pub fn from_opensim(name: &str) -> Result<WrapMethod, crate::PathError> {
+        Ok(match name {
+            "hybrid" | "Hybrid" | "HYBRID" | "Unassigned" => WrapMethod::Hybrid,
+            "midpoint" | "Midpoint" | "MIDPOINT" => WrapMethod::Midpoint,
+            "axial" | "Axial" | "AXIAL" => WrapMethod::Axial,
+            other => {
+                return Err(crate::PathError::BadName {
+                    what: "wrap method",
+                    name: other.to_string(),
+                })
+            }
+        })
+    }
+}
+
 /// How an ellipsoid wrap chooses its wrapping plane (OpenSim `PathWrap.method`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum WrapMethod {
