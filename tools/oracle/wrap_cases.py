@@ -12,7 +12,15 @@ wrap length stored on the second wrap point).
 Body indices: 0 = ground, 1 = b1, 2 = b2.
 
 usage (from the repository root): ${HANDSIM_PYTHON:-python3} tools/oracle/wrap_cases.py
-writes tests/reference/wrap/{cylinder,sphere,torus,multi}.json
+writes tests/reference/wrap/:
+  cylinder.json, sphere.json, torus.json   one wrap object (random + hand-made special cases)
+  multi.json, multi_ellipsoid.json         two or three PathWraps (refinement, passes, swap,
+                                           conditional/moving points, ranges)
+  multi_moment_arm.json                    PinJoint model: OpenSim computeMomentArm
+  multi_models_{arms,mobl}.json            every muscle path of the shared ARMS / MoBL models
+                                           at 12 postures (skipped if the models are absent;
+                                           HANDSIM_SHARED_MODELS, default ../shared/models)
+Runtime ≈ 10 s.
 """
 import json
 import math
