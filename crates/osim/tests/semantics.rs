@@ -273,3 +273,32 @@ fn typed_model_is_pure_shareable_data() {
     let json = serde_json::to_string(&a).expect("serializes");
     assert!(json.contains("\"gframe\""));
 }
+
+#[test]
+fn file_includes_are_read_from_the_models_folder() {
+    let dir = std::env::temp_dir().join(format!("handsim-include-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let forces = r#"<?xml version="1.0"?>
+<OpenSimDocument Version="40000"><ForceSet name="forceset"><objects>
+<CoordinateActuator name="ca"><coordinate>s_coord_0</coordinate><optimal_force>7</optimal_force></CoordinateActuator>
+</objects></ForceSet></OpenSimDocument>"#;
+    std::fs::write(dir.join("forces.xml"), forces).expect("write");
+    let main = doc(r#"<ForceSet name="forceset" file="forces.xml"/>"#);
+    std::fs::write(dir.join("model.osim"), &main).expect("write");
+    let r = handsim_osim::read(dir.join("model.osim"), &ReadOptions::default());
+    let missing = read_str(
+        &doc(r#"<ForceSet file="nothere.xml"/>"#),
+        "t.osim",
+        &ReadOptions::default(),
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    let r = r.expect("reads");
+    let ForceKind::CoordinateActuator(ca) = &r.model.forces[0].kind else {
+        panic!("actuator")
+    };
+    assert_eq!(ca.actuator.optimal_force, 7.0);
+    assert!(r.warnings.iter().any(|w| w.message.contains("forces.xml")));
+    let e = missing.expect_err("missing include");
+    assert_eq!(e.kind, ErrorKind::MissingFile, "{e}");
+    assert!(e.to_string().contains("nothere.xml"), "{e}");
+}

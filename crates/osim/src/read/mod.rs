@@ -139,6 +139,7 @@ fn read_bytes(bytes: &[u8], path: &Path, opts: &ReadOptions) -> Result<ReadRepor
     let doc = crate::xml::parse(bytes, path)?;
     let (mut model_el, version) = model_element(doc.root, &label)?;
     let mut warnings = Vec::new();
+    expand_includes(&mut model_el, opts, &label, "Model", 0, &mut warnings)?;
     {
         // The upgrade also applies `<defaults>` blocks, which OpenSim honours at every version.
         let notes = crate::upgrade::upgrade_model(&mut model_el, version).map_err(|n| {
@@ -173,6 +174,106 @@ fn read_bytes(bytes: &[u8], path: &Path, opts: &ReadOptions) -> Result<ReadRepor
     let root = Node::root(&model_el, &label, "Model");
     let outcome = r.read_model(&root);
     r.finish(outcome)
+}
+
+/// Replaces every object element carrying a `file="x.xml"` attribute by the object stored in that
+/// file (OpenSim's `Object::updateFromXMLNode`): the included document's root (or the first child
+/// of its `<OpenSimDocument>`) must have the same tag. Files resolve against the model's folder.
+/// Positions inside included objects refer to the included file (a warning says so).
+fn expand_includes(
+    el: &mut Element,
+    opts: &ReadOptions,
+    file: &str,
+    path: &str,
+    depth: usize,
+    warnings: &mut Vec<Warning>,
+) -> Res<()> {
+    const MAX_DEPTH: usize = 8;
+    let here =
+        |el: &Element, kind, msg: String| OsimError::new(kind, file, Some(el.pos), path, msg);
+    if let Some(inc) = el
+        .attr("file")
+        .map(str::trim)
+        .filter(|f| !f.is_empty())
+        .map(String::from)
+    {
+        if depth >= MAX_DEPTH {
+            return Err(here(
+                el,
+                ErrorKind::InvalidValue,
+                format!("file= includes nested deeper than {MAX_DEPTH} (a cycle?)"),
+            ));
+        }
+        let target = match &opts.folder {
+            Some(d) => d.join(&inc),
+            None => PathBuf::from(&inc),
+        };
+        let bytes = std::fs::read(&target).map_err(|e| {
+            here(
+                el,
+                ErrorKind::MissingFile,
+                format!(
+                    "<{} file=\"{inc}\">: cannot read {}: {e}",
+                    el.name,
+                    target.display()
+                ),
+            )
+        })?;
+        let sub = crate::xml::parse(&bytes, &target)?;
+        let obj = if sub.root.name == el.name {
+            sub.root
+        } else if sub.root.name == "OpenSimDocument" {
+            sub.root.children.into_iter().next().ok_or_else(|| {
+                here(
+                    el,
+                    ErrorKind::InvalidValue,
+                    format!("{} holds no object", target.display()),
+                )
+            })?
+        } else {
+            sub.root
+        };
+        if obj.name != el.name {
+            return Err(here(
+                el,
+                ErrorKind::InvalidValue,
+                format!(
+                    "<{} file=\"{inc}\"> refers to a file holding <{}>, expected <{}>",
+                    el.name, obj.name, el.name
+                ),
+            ));
+        }
+        warnings.push(Warning {
+            pos: Some(el.pos),
+            element: path.to_string(),
+            message: format!(
+                "<{}> read from {} (positions inside it refer to that file)",
+                el.name,
+                target.display()
+            ),
+        });
+        let name = el.attr("name").map(String::from);
+        el.children = obj.children;
+        el.text = obj.text;
+        el.attributes.retain(|(k, _)| k != "file");
+        for (k, v) in obj.attributes {
+            if k != "file" && el.attr(&k).is_none() {
+                el.attributes.push((k, v));
+            }
+        }
+        if let Some(n) = name {
+            el.set_attr("name", n);
+        }
+        return expand_includes(el, opts, file, path, depth + 1, warnings);
+    }
+    for c in &mut el.children {
+        let seg = match c.attr("name") {
+            Some(n) if !n.is_empty() => format!("{path}/{}[{n}]", c.name),
+            _ => format!("{path}/{}", c.name),
+        };
+        expand_includes(c, opts, file, &seg, depth, warnings)?;
+    }
+    Ok(())
 }
 
 /// Finds the `<Model>` element and the document version.
@@ -635,16 +736,6 @@ impl<'a> Reader<'a> {
         self.m.force_units = model.str_or("force_units", "N");
         self.m.gravity = model.vec_or("gravity", [0.0, -9.80665, 0.0])?;
         self.m.assembly_accuracy = model.f64_or("assembly_accuracy", 1e-9)?;
-        if let Some(f) = model.children().find(|c| c.el.attr("file").is_some()) {
-            return Err(f.err(
-                ErrorKind::Unsupported,
-                format!(
-                    "<{} file=\"{}\">: reading objects from separate files is not supported; inline the object",
-                    f.tag(),
-                    f.el.attr("file").unwrap_or("")
-                ),
-            ));
-        }
         self.check_children(
             model,
             &[
