@@ -519,3 +519,15 @@ fn truncations_of_a_real_shaped_model_never_panic() {
         }
     }
 }
+
+#[test]
+fn absurd_nesting_is_an_error_not_a_stack_overflow() {
+    let depth = 5000;
+    let mut t = String::from("<OpenSimDocument Version=\"40000\"><Model name=\"m\">");
+    t.push_str(&"<components>".repeat(depth));
+    t.push_str(&"</components>".repeat(depth));
+    t.push_str("</Model></OpenSimDocument>");
+    let e = err(&t);
+    assert_eq!(e.kind, ErrorKind::InvalidValue, "{e}");
+    assert!(e.message.contains("nested deeper"), "{e}");
+}

@@ -266,6 +266,17 @@ fn expand_includes(
         }
         return expand_includes(el, opts, file, path, depth + 1, warnings);
     }
+    // Typing recurses over the tree; bound the nesting so hostile input cannot exhaust the stack.
+    const MAX_NESTING: usize = 256;
+    if !el.children.is_empty() && path.matches('/').count() >= MAX_NESTING {
+        return Err(here(
+            el,
+            ErrorKind::InvalidValue,
+            format!(
+                "elements nested deeper than {MAX_NESTING} levels; no OpenSim model is that deep"
+            ),
+        ));
+    }
     for c in &mut el.children {
         let seg = match c.attr("name") {
             Some(n) if !n.is_empty() => format!("{path}/{}[{n}]", c.name),
