@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # Regenerates the OpenSim reference files under tests/reference/ that are cheap to make.
-#   --check : afterwards compare with the committed files (numerically, see compare_reference.py)
-#             and fail on drift. Without it the files are just rewritten (to commit them).
-# Each cheap script is listed in tools/oracle/cheap.txt (one per line, run from the repo root).
+#   --check     : afterwards compare with the committed files (numerically, see compare_reference.py)
+#                 and fail on drift; also run every expensive script with --check-inputs.
+#   --expensive : also regenerate the expensive files (tools/oracle/expensive.txt; minutes).
+# Without a flag the cheap files are just rewritten (to commit them).
+# Cheap scripts are listed in tools/oracle/cheap.txt (one per line, run from the repo root).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 py="${HANDSIM_PYTHON:-python3}"
 check=0
+expensive=0
 [ "${1:-}" = "--check" ] && check=1
+[ "${1:-}" = "--expensive" ] && expensive=1
+scripts() { grep -v -e '^#' -e '^$' "$1"; }
 if [ $check = 1 ]; then
   if [ -n "$(git status --porcelain -- tests/reference)" ]; then
     echo "error: tests/reference has uncommitted changes; commit or clean them before --check" >&2
@@ -16,13 +21,20 @@ if [ $check = 1 ]; then
   snapshot=$(mktemp -d)
   cp -a tests/reference "$snapshot/"
 fi
-while read -r script; do
-  case "$script" in ''|'#'*) continue ;; esac
-  echo "-- $script"
+run() {
+  echo "-- $*"
+  local start
   start=$(date +%s)
-  "$py" "$script"
+  "$py" "$@"
   echo "   ($(( $(date +%s) - start )) s)"
-done < tools/oracle/cheap.txt
+}
+for script in $(scripts tools/oracle/cheap.txt); do run "$script"; done
+if [ $expensive = 1 ]; then
+  for script in $(scripts tools/oracle/expensive.txt); do run "$script"; done
+fi
+if [ $check = 1 ]; then
+  for script in $(scripts tools/oracle/expensive.txt); do run "$script" --check-inputs; done
+fi
 if [ $check = 1 ]; then
   "$py" tools/oracle/compare_reference.py "$snapshot/reference" tests/reference
   rm -rf "$snapshot"
