@@ -17,6 +17,12 @@ that loading fails and records the message in tests/reference/legacy/<name>.erro
 
 Output is deterministic (sorted keys, floats as Python repr). Runtime: a few seconds.
 usage (from the repository root): ${HANDSIM_PYTHON:-python3} tools/oracle/legacy.py
+
+Extra mode, for legacy files that must not be committed (third-party 3.x models):
+  ${HANDSIM_PYTHON:-python3} tools/oracle/legacy.py --extra OUT_DIR a.osim b.osim ...
+writes OUT_DIR/<stem>.4x.osim and OUT_DIR/<stem>.json for each file OpenSim can load and prints
+the HANDSIM_LEGACY_EXTRA / HANDSIM_LEGACY_EXTRA_PRINTS values with which
+crates/osim/tests/legacy_json.rs and legacy_typed.rs compare them too.
 """
 import glob
 import json
@@ -101,5 +107,36 @@ def main():
     return 1 if bad else 0
 
 
+def extra(out_dir, paths):
+    osim.Logger.setLevelString("off")
+    osim.Logger.removeFileSink()
+    os.makedirs(out_dir, exist_ok=True)
+    dumps, prints = [], []
+    for path in paths:
+        stem = os.path.splitext(os.path.basename(path))[0]
+        printed = os.path.join(out_dir, stem + ".4x.osim")
+        dump = os.path.join(out_dir, stem + ".json")
+        try:
+            model = osim.Model(path)
+            model.initSystem()
+            model.printToXML(printed)
+            data = dump_model(path)
+        except Exception as e:  # noqa: BLE001
+            first = str(e).strip().splitlines()[0] if str(e).strip() else type(e).__name__
+            print(f"OpenSim cannot load {path}: {first}")
+            continue
+        with open(dump, "w") as f:
+            json.dump(data, f, sort_keys=True, indent=1, allow_nan=False)
+            f.write("\n")
+        path = os.path.abspath(path)
+        dumps.append(f"{path}={os.path.abspath(dump)}")
+        prints.append(f"{path}={os.path.abspath(printed)}")
+    print("HANDSIM_LEGACY_EXTRA='" + ";".join(dumps) + "'")
+    print("HANDSIM_LEGACY_EXTRA_PRINTS='" + ";".join(prints) + "'")
+    return 0
+
+
 if __name__ == "__main__":
+    if len(sys.argv) > 2 and sys.argv[1] == "--extra":
+        sys.exit(extra(sys.argv[2], sys.argv[3:]))
     sys.exit(main())

@@ -115,7 +115,7 @@ fn upgrade_own(el: &mut Element, cx: &mut Cx) -> Result<(), UpgradeNote> {
     if matches!(t, "Body" | "Ground" | "PhysicalOffsetFrame") && v < 30502 {
         super::display::visible_object_to_geometry(el, v)?;
     }
-    if v < 30506 {
+    if v < 30506 && is_component(t) {
         geometry_to_components(el);
     }
     if JOINT_TYPES.contains(&t) {
@@ -227,12 +227,16 @@ fn body_inertia(el: &mut Element) -> Result<(), UpgradeNote> {
     Ok(())
 }
 
-/// ModelComponent, Version < 30506: the `<geometry>` list (4.0 betas) → appended to
-/// `<components>` (created as the first child when missing).
+/// ModelComponent, Version < 30506: the `<geometry>` list of Geometry objects (4.0 betas) →
+/// appended to `<components>` (created as the first child when missing). Only components have
+/// it: the `<geometry>` of contact parameters is a list of names and stays.
 fn geometry_to_components(el: &mut Element) {
     let Some(gi) = child_index(el, "geometry") else {
         return;
     };
+    if el.children[gi].children.is_empty() {
+        return;
+    }
     let geometry = el.children.remove(gi);
     if child_index(el, "components").is_none() {
         el.children

@@ -610,3 +610,22 @@ fn markers_and_prescribed_forces() {
         "/ground"
     );
 }
+
+#[test]
+fn contact_parameter_geometry_names_are_kept() {
+    // Regression: the 4.0-beta `<geometry>` list of components must not swallow the
+    // `<geometry>` name list of HuntCrossleyForce contact parameters (found on OpenSim's
+    // WalkerModel.osim, Version 30000).
+    let doc = r#"<Model name="m"><ForceSet><objects><HuntCrossleyForce name="h">
+      <HuntCrossleyForce::ContactParametersSet name="contact_parameters"><objects>
+        <HuntCrossleyForce::ContactParameters><geometry>a b</geometry></HuntCrossleyForce::ContactParameters>
+      </objects></HuntCrossleyForce::ContactParametersSet></HuntCrossleyForce></objects></ForceSet></Model>"#;
+    let (m, _) = up(doc, 30000);
+    assert_eq!(
+        text(
+            &m,
+            "ForceSet/objects/HuntCrossleyForce/HuntCrossleyForce::ContactParametersSet/objects/HuntCrossleyForce::ContactParameters/geometry"
+        ),
+        "a b"
+    );
+}
