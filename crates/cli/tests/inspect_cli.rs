@@ -98,7 +98,7 @@ fn inspect_error_is_located_and_exits_2() {
     assert!(err.starts_with("error: "), "{err}");
     assert!(err.contains("bad.osim:3:"), "{err}");
     assert!(
-        err.contains("Model/BodySet[bodyset]/objects/Body[b]/mass"),
+        err.contains("Model/BodySet/objects/Body[b]/mass"),
         "{err}"
     );
     assert!(err.contains("expected a number"), "{err}");

@@ -45,8 +45,10 @@ impl<'a> Node<'a> {
 
     /// A node for a child element `el` of this one.
     pub fn sub(&self, el: &'a Element) -> Node<'a> {
+        // Sets have fixed names (`forceset`, ...): leave them out, as in
+        // `Model/ForceSet/objects/Millard2012EquilibriumMuscle[FDS2]/max_isometric_force`.
         let seg = match el.attr("name") {
-            Some(n) if !n.is_empty() => format!("{}[{}]", el.name, n),
+            Some(n) if !n.is_empty() && !el.name.ends_with("Set") => format!("{}[{}]", el.name, n),
             _ => el.name.clone(),
         };
         Node {

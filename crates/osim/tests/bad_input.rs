@@ -116,7 +116,7 @@ fn non_number_names_the_property() {
         &e,
         ErrorKind::Number,
         line_of(&t, "<max_isometric_force>"),
-        "Model/ForceSet[forceset]/objects/Millard2012EquilibriumMuscle[FDS2]/max_isometric_force",
+        "Model/ForceSet/objects/Millard2012EquilibriumMuscle[FDS2]/max_isometric_force",
         "expected a number",
     );
     assert!(e.message.contains("\"lots\""), "{e}");

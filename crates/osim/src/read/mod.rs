@@ -279,7 +279,9 @@ fn expand_includes(
     }
     for c in &mut el.children {
         let seg = match c.attr("name") {
-            Some(n) if !n.is_empty() => format!("{path}/{}[{n}]", c.name),
+            Some(n) if !n.is_empty() && !c.name.ends_with("Set") => {
+                format!("{path}/{}[{n}]", c.name)
+            }
             _ => format!("{path}/{}", c.name),
         };
         expand_includes(c, opts, file, &seg, depth, warnings)?;
