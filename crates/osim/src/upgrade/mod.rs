@@ -84,7 +84,8 @@ pub(crate) struct Cx {
     /// Warnings collected so far.
     pub notes: Vec<UpgradeNote>,
     /// A copy of the model taken after the joints were upgraded, searched by name when
-    /// 3.x path points name their coordinates (OpenSim's `XMLDocument::findElementWithName`).
+    /// 3.x path points name their coordinates (OpenSim's `XMLDocument::findElementWithName`);
+    /// only taken for documents older than 30505, and before the `<defaults>` step.
     pub snapshot: Option<Element>,
 }
 
@@ -132,7 +133,6 @@ pub fn upgrade_model(model: &mut Element, version: u32) -> Result<Vec<UpgradeNot
         // Current layout: only the `<defaults>` block (OpenSim honours it at every version,
         // and writes one back when a model read with defaults is printed).
         if let Some(d) = defaults {
-            cx.snapshot = Some(model.clone());
             defaults::apply(model, d, &mut cx)?;
         }
         return Ok(cx.notes);
@@ -141,6 +141,9 @@ pub fn upgrade_model(model: &mut Element, version: u32) -> Result<Vec<UpgradeNot
     model::restructure(model, &mut cx)?;
     objects::upgrade_model_tree(model, &mut cx)?;
     if let Some(d) = defaults {
+        if cx.snapshot.is_none() && version < 30505 {
+            cx.snapshot = Some(model.clone());
+        }
         defaults::apply(model, d, &mut cx)?;
     }
     objects::controllers_actuator_lists(model, &mut cx)?;

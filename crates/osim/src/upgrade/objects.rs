@@ -36,14 +36,11 @@ pub(crate) fn upgrade_model_tree(model: &mut Element, cx: &mut Cx) -> Result<(),
     for i in order {
         let is_joint_set = model.children[i].name == "JointSet";
         walk(&mut model.children[i], cx)?;
-        if is_joint_set {
+        if is_joint_set && cx.version < 30505 {
             // Path points name coordinates; OpenSim searches the document as it is once the
             // joints (read before the forces) have been upgraded.
             cx.snapshot = Some(model.clone());
         }
-    }
-    if cx.snapshot.is_none() {
-        cx.snapshot = Some(model.clone());
     }
     if cx.version < 40000 {
         unique_sibling_names(model, cx);
