@@ -42,7 +42,8 @@ fn sources() -> Vec<(String, String)> {
     files
         .into_iter()
         .map(|p| {
-            let text = std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            let text =
+                std::fs::read_to_string(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
             (p.file_name().unwrap().to_string_lossy().into_owned(), text)
         })
         .collect()
@@ -93,7 +94,10 @@ fn mutate(text: &str, rng: &mut XorShift) -> (String, String) {
                 .filter(|(i, _)| *i < at || *i >= at + n)
                 .map(|(_, l)| *l)
                 .collect();
-            (kept.join("\n"), format!("deleted lines {}..{}", at + 1, at + n))
+            (
+                kept.join("\n"),
+                format!("deleted lines {}..{}", at + 1, at + n),
+            )
         }
         3 => {
             // Delete one whole element: from a start tag to its matching end tag.
@@ -120,7 +124,17 @@ fn mutate(text: &str, rng: &mut XorShift) -> (String, String) {
         }
         4 => {
             // Replace a number with something that is not one, or an extreme.
-            const BAD: &[&str] = &["abc", "", "1e999", "-0", "NaN", "1.2.3", "0x10", "  7 8 9 1 2 ", "-Inf"];
+            const BAD: &[&str] = &[
+                "abc",
+                "",
+                "1e999",
+                "-0",
+                "NaN",
+                "1.2.3",
+                "0x10",
+                "  7 8 9 1 2 ",
+                "-Inf",
+            ];
             let digits: Vec<usize> = text
                 .match_indices(|c: char| c.is_ascii_digit())
                 .map(|(i, _)| i)
@@ -174,7 +188,8 @@ fn mutated_models_give_located_errors_never_panics() {
                     );
                     let after = &msg[label.len()..];
                     assert!(
-                        after.starts_with(':') && after[1..].starts_with(|c: char| c.is_ascii_digit()),
+                        after.starts_with(':')
+                            && after[1..].starts_with(|c: char| c.is_ascii_digit()),
                         "error does not give a line ({name} #{i}, {what}): {msg}"
                     );
                     err += 1;
@@ -183,5 +198,8 @@ fn mutated_models_give_located_errors_never_panics() {
         }
     }
     eprintln!("mutations: {ok} still loaded, {err} gave located errors, 0 panics");
-    assert!(err > 0, "no mutation was rejected: the test is not exercising the reader");
+    assert!(
+        err > 0,
+        "no mutation was rejected: the test is not exercising the reader"
+    );
 }

@@ -223,14 +223,15 @@ pub fn parse(text: &[u8], file: &Path) -> Result<Document, XmlError> {
                     el.attributes.push((key, value));
                 }
                 if matches!(event, Event::Empty(_)) {
-                    attach(&mut stack, &mut root, el)
-                        .map_err(|m| err(tag_offset, m))?;
+                    attach(&mut stack, &mut root, el).map_err(|m| err(tag_offset, m))?;
                 } else {
                     stack.push(el);
                 }
             }
             Event::End(_) => {
-                let el = stack.pop().ok_or_else(|| err(tag_offset, "unexpected end tag".into()))?;
+                let el = stack
+                    .pop()
+                    .ok_or_else(|| err(tag_offset, "unexpected end tag".into()))?;
                 attach(&mut stack, &mut root, el).map_err(|m| err(tag_offset, m))?;
             }
             Event::Text(t) => {
@@ -244,8 +245,8 @@ pub fn parse(text: &[u8], file: &Path) -> Result<Document, XmlError> {
                 }
             }
             Event::CData(c) => {
-                let s = std::str::from_utf8(&c)
-                    .map_err(|_| err(start, "CDATA is not UTF-8".into()))?;
+                let s =
+                    std::str::from_utf8(&c).map_err(|_| err(start, "CDATA is not UTF-8".into()))?;
                 if let Some(top) = stack.last_mut() {
                     top.text.push_str(s);
                 }
