@@ -602,8 +602,7 @@ fn invert_is_disabled(el: &mut Element, new_name: &str, cx: &mut Cx) {
 
 /// Component, Version < 30500: whitespace is removed from names; a component without a `name`
 /// attribute (or an empty one) is named after its lower-cased type (`PathWrap` → `pathwrap`).
-/// Duplicate names
-/// among siblings are left for the reader (OpenSim appends `_0`, `_1`, … for every version).
+/// Duplicates this creates among siblings are renamed afterwards, see `unique_sibling_names`.
 fn component_name(el: &mut Element, cx: &mut Cx) {
     match el.attr("name") {
         Some(n) if n.chars().any(|c| c == ' ' || c == '\t' || c == '\n') => {
