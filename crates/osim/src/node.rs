@@ -1,8 +1,15 @@
 //! A located view of one XML element: property lookups with OpenSim's defaults and errors that
 //! carry the file, line:column and element path.
 
+use std::cell::RefCell;
+use std::collections::HashSet;
+
 use crate::error::{ErrorKind, OsimError};
 use crate::xml::Element;
+
+/// The set of elements the reader has looked at (by address), shared by all nodes of one read;
+/// used to warn about property elements nobody reads (typos).
+pub(crate) type Seen = RefCell<HashSet<usize>>;
 
 /// One element plus where it is (file and element path), for located errors.
 #[derive(Clone)]
@@ -10,6 +17,7 @@ pub(crate) struct Node<'a> {
     pub el: &'a Element,
     pub file: &'a str,
     pub path: String,
+    seen: &'a Seen,
 }
 
 pub(crate) type Res<T> = Result<T, OsimError>;
@@ -35,12 +43,27 @@ pub(crate) fn parse_f64(s: &str) -> Option<f64> {
 
 impl<'a> Node<'a> {
     /// The root node of a document.
-    pub fn root(el: &'a Element, file: &'a str, path: &str) -> Self {
+    pub fn root(el: &'a Element, file: &'a str, path: &str, seen: &'a Seen) -> Self {
         Node {
             el,
             file,
             path: path.to_string(),
+            seen,
         }
+    }
+
+    /// Records that this element was read.
+    pub fn mark(&self) {
+        self.seen
+            .borrow_mut()
+            .insert(self.el as *const Element as usize);
+    }
+
+    /// Whether this element was read (see [`Node::mark`]).
+    pub fn is_seen(&self) -> bool {
+        self.seen
+            .borrow()
+            .contains(&(self.el as *const Element as usize))
     }
 
     /// A node for a child element `el` of this one.
@@ -55,12 +78,17 @@ impl<'a> Node<'a> {
             el,
             file: self.file,
             path: format!("{}/{}", self.path, seg),
+            seen: self.seen,
         }
     }
 
-    /// The first child with tag `tag`.
+    /// The first child with tag `tag` (marked as read).
     pub fn child(&self, tag: &str) -> Option<Node<'a>> {
-        self.el.child(tag).map(|c| self.sub(c))
+        let c = self.el.child(tag).map(|c| self.sub(c));
+        if let Some(c) = &c {
+            c.mark();
+        }
+        c
     }
 
     /// All child elements.

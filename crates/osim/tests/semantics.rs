@@ -302,3 +302,31 @@ fn file_includes_are_read_from_the_models_folder() {
     assert_eq!(e.kind, ErrorKind::MissingFile, "{e}");
     assert!(e.to_string().contains("nothere.xml"), "{e}");
 }
+
+#[test]
+fn misspelt_property_gets_a_warning() {
+    let text = doc(&format!(
+        r#"<ForceSet name="forceset"><objects>
+<Millard2012EquilibriumMuscle name="mil">{PATH}<max_isometric_forc>500</max_isometric_forc></Millard2012EquilibriumMuscle>
+</objects></ForceSet>"#
+    ));
+    let r = read(&text);
+    let w: Vec<&Warning> = r
+        .warnings
+        .iter()
+        .filter(|w| w.message.contains("max_isometric_forc"))
+        .collect();
+    assert_eq!(w.len(), 1, "{:?}", r.warnings);
+    assert!(w[0]
+        .element
+        .ends_with("Millard2012EquilibriumMuscle[mil]/max_isometric_forc"));
+    let ForceKind::Millard2012(m) = &r.model.forces[0].kind else {
+        panic!()
+    };
+    assert_eq!(
+        m.muscle.max_isometric_force, 1000.0,
+        "the default stays, as in OpenSim"
+    );
+    // Nothing else in this document is unread.
+    assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
+}

@@ -251,7 +251,7 @@ impl<'a> Reader<'a> {
         })
     }
 
-    fn actuator_common(&self, f: &Node) -> Res<ActuatorCommon> {
+    fn actuator_common(&self, f: &Node<'a>) -> Res<ActuatorCommon> {
         Ok(ActuatorCommon {
             optimal_force: f.f64_or("optimal_force", 1.0)?,
             min_control: f.f64_or("min_control", f64::NEG_INFINITY)?,
@@ -260,7 +260,7 @@ impl<'a> Reader<'a> {
     }
 
     /// TorqueActuator bodies: a component path, `ground`, or a body name.
-    fn frame_by_name_or_path(&self, f: &Node, tag: &str) -> Res<FrameRef> {
+    fn frame_by_name_or_path(&self, f: &Node<'a>, tag: &str) -> Res<FrameRef> {
         let Some(b) = f.child(tag).filter(|b| !b.text().is_empty()) else {
             return Err(f.err(
                 ErrorKind::MissingProperty,
@@ -310,7 +310,7 @@ impl<'a> Reader<'a> {
         })
     }
 
-    fn read_afl(&mut self, f: &Node) -> Res<ActiveForceLengthCurve> {
+    fn read_afl(&mut self, f: &Node<'a>) -> Res<ActiveForceLengthCurve> {
         let d = ActiveForceLengthCurve::default();
         let Some(c) = f.child("ActiveForceLengthCurve") else {
             return Ok(d);
@@ -335,7 +335,7 @@ impl<'a> Reader<'a> {
         })
     }
 
-    fn read_fv(&mut self, f: &Node) -> Res<ForceVelocityCurve> {
+    fn read_fv(&mut self, f: &Node<'a>) -> Res<ForceVelocityCurve> {
         let d = ForceVelocityCurve::default();
         let Some(c) = f.child("ForceVelocityCurve") else {
             return Ok(d);
@@ -360,7 +360,7 @@ impl<'a> Reader<'a> {
         })
     }
 
-    fn read_fpe(&mut self, f: &Node) -> Res<FiberForceLengthCurve> {
+    fn read_fpe(&mut self, f: &Node<'a>) -> Res<FiberForceLengthCurve> {
         let d = FiberForceLengthCurve::default();
         let Some(c) = f.child("FiberForceLengthCurve") else {
             return Ok(d);
@@ -389,7 +389,7 @@ impl<'a> Reader<'a> {
         Ok(curve)
     }
 
-    fn read_fse(&mut self, f: &Node) -> Res<TendonForceLengthCurve> {
+    fn read_fse(&mut self, f: &Node<'a>) -> Res<TendonForceLengthCurve> {
         let d = TendonForceLengthCurve::default();
         let Some(c) = f.child("TendonForceLengthCurve") else {
             return Ok(d);
@@ -440,6 +440,8 @@ impl<'a> Reader<'a> {
                     range: p.vec_or("range", [0.0, 0.0])?,
                 },
                 _ => {
+                    // 3.x MovingPathPoints carried a `location` that 4.x no longer has.
+                    let _ = p.child("location");
                     let mut fs = Vec::with_capacity(3);
                     for prop in ["x_location", "y_location", "z_location"] {
                         fs.push(function_prop(&p, prop)?.unwrap_or(Function::Constant(0.0)));
@@ -539,11 +541,14 @@ impl<'a> Reader<'a> {
         Ok(GeometryPath { points, wraps })
     }
 
-    fn read_contact_force(&mut self, f: &Node) -> Res<ContactForce> {
+    fn read_contact_force(&mut self, f: &Node<'a>) -> Res<ContactForce> {
         let mut parameters = Vec::new();
         let set = f
             .children()
             .find(|c| c.tag().ends_with("ContactParametersSet") || c.tag() == "contact_parameters");
+        if let Some(s) = &set {
+            s.mark();
+        }
         if let Some(set) = set {
             let items: Vec<Node> = set
                 .child("objects")
@@ -583,7 +588,7 @@ impl<'a> Reader<'a> {
     }
 
     /// A contact-geometry name: first as a path from the model, else `/contactgeometryset/<name>`.
-    fn contact_geometry_ref(&self, at: &Node, name: &str) -> Res<usize> {
+    fn contact_geometry_ref(&self, at: &Node<'a>, name: &str) -> Res<usize> {
         for candidate in [name.to_string(), format!("/contactgeometryset/{name}")] {
             if let Some(p) = super::join_path("/", &candidate) {
                 if let Some(Comp::Contact(i)) = self.reg.get(&p) {

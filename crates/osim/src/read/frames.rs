@@ -178,7 +178,7 @@ impl<'a> Reader<'a> {
     }
 
     /// Display mesh file names of a frame (checked for existence: warning only).
-    fn meshes(&mut self, frame: &Node) -> Vec<String> {
+    fn meshes(&mut self, frame: &Node<'a>) -> Vec<String> {
         let mut out = Vec::new();
         let Some(ag) = frame.child("attached_geometry") else {
             return out;
@@ -195,7 +195,7 @@ impl<'a> Reader<'a> {
     }
 
     /// The `WrapObjectSet` of a frame; returns indices into the model's wrap-object table.
-    fn read_wrap_objects(&mut self, frame_node: &Node, frame: FrameRef) -> Res<Vec<usize>> {
+    fn read_wrap_objects(&mut self, frame_node: &Node<'a>, frame: FrameRef) -> Res<Vec<usize>> {
         let mut out = Vec::new();
         let Some(list) = frame_node
             .child("WrapObjectSet")

@@ -163,13 +163,17 @@ pub(crate) fn function_prop(owner: &Node, prop: &str) -> Res<Option<Function>> {
         .children()
         .find(|c| is_function_tag(c.tag()) && c.name() == prop);
     if let Some(f) = named {
+        f.mark();
         return read_function(&f).map(Some);
     }
     let unnamed = owner
         .children()
         .find(|c| is_function_tag(c.tag()) && c.el.attr("name").is_none());
     match unnamed {
-        Some(f) => read_function(&f).map(Some),
+        Some(f) => {
+            f.mark();
+            read_function(&f).map(Some)
+        }
         None => Ok(None),
     }
 }

@@ -333,7 +333,7 @@ impl<'a> Reader<'a> {
     }
 
     /// Indices of the offset frames registered under `owner_path` from `owner`'s `frames` list.
-    pub(super) fn owned_frames(&self, owner: &Node, owner_path: &str) -> Vec<usize> {
+    pub(super) fn owned_frames(&self, owner: &Node<'a>, owner_path: &str) -> Vec<usize> {
         let Some(list) = owner.child("frames") else {
             return Vec::new();
         };
@@ -350,7 +350,7 @@ impl<'a> Reader<'a> {
 
     fn read_coordinate(
         &mut self,
-        c: &Node,
+        c: &Node<'a>,
         name: &str,
         joint: usize,
         k: usize,

@@ -171,8 +171,12 @@ fn read_bytes(bytes: &[u8], path: &Path, opts: &ReadOptions) -> Result<ReadRepor
     }
     let mut r = Reader::new(&label, opts, version);
     r.warnings = warnings;
-    let root = Node::root(&model_el, &label, "Model");
+    let seen = crate::node::Seen::default();
+    let root = Node::root(&model_el, &label, "Model", &seen);
     let outcome = r.read_model(&root);
+    if outcome.is_ok() {
+        r.warn_unread_properties();
+    }
     r.finish(outcome)
 }
 
@@ -393,6 +397,37 @@ pub(crate) const DISPLAY_TAGS: &[&str] = &[
     "LineGeometry",
 ];
 
+/// Properties OpenSim has that do not affect what the reader types (display, documentation,
+/// legacy labels): never warned about.
+const IGNORED_PROPERTIES: &[&str] = &[
+    "attached_geometry",
+    "frame_geometry",
+    "components",
+    "groups",
+    "motion_type",
+    "visible",
+    "display_preference",
+    "color",
+    "opacity",
+    "scale_factors",
+    "force_visual_scale",
+    "moment_visual_scale",
+    "visual_aspect_ratio",
+    "default_color",
+    "authors",
+    "references",
+];
+
+/// Capitalized property names (legacy spellings) that are properties, not objects.
+const LEGACY_CAPITALIZED: &[&str] = &[
+    "FmaxTendonStrain",
+    "FmaxMuscleStrain",
+    "KshapeActive",
+    "KshapePassive",
+    "Af",
+    "Flen",
+];
+
 /// The typing state.
 pub(crate) struct Reader<'a> {
     pub file: &'a str,
@@ -404,6 +439,8 @@ pub(crate) struct Reader<'a> {
     pub warnings: Vec<Warning>,
     /// Names of wrap objects skipped as unsupported (PathWraps onto them are dropped).
     pub skipped_wraps: Vec<String>,
+    /// Every component element that was typed (their unread properties are warned about).
+    typed: Vec<Node<'a>>,
 }
 
 impl<'a> Reader<'a> {
@@ -442,6 +479,7 @@ impl<'a> Reader<'a> {
             unsupported: Vec::new(),
             warnings: Vec::new(),
             skipped_wraps: Vec::new(),
+            typed: Vec::new(),
         }
     }
 
@@ -532,7 +570,8 @@ impl<'a> Reader<'a> {
 
     /// Reports capitalized children (object-like tags) of a component that are neither in
     /// `known`, display-only, nor functions.
-    pub fn check_children(&mut self, node: &Node, known: &[&str], what: &str) {
+    pub fn check_children(&mut self, node: &Node<'a>, known: &[&str], what: &str) {
+        self.typed.push(node.clone());
         for c in node.children() {
             let tag = c.tag();
             let object_like = tag.chars().next().is_some_and(|ch| ch.is_ascii_uppercase());
@@ -542,6 +581,32 @@ impl<'a> Reader<'a> {
                 && !function::is_function_tag(tag)
             {
                 self.unsupported(&c, &format!("only the properties of {what}"));
+            }
+        }
+    }
+
+    /// Warns about property elements of typed components that nothing read: OpenSim ignores
+    /// unknown properties silently, so a misspelt property would otherwise go unnoticed.
+    fn warn_unread_properties(&mut self) {
+        let typed = std::mem::take(&mut self.typed);
+        for node in &typed {
+            for c in node.children() {
+                let tag = c.tag();
+                let object_like = tag.chars().next().is_some_and(|ch| ch.is_ascii_uppercase());
+                if c.is_seen()
+                    || IGNORED_PROPERTIES.contains(&tag)
+                    || (object_like && !LEGACY_CAPITALIZED.contains(&tag))
+                {
+                    continue;
+                }
+                self.warn(
+                    &c,
+                    format!(
+                        "<{tag}> is not a property handsim reads for <{}>; ignored (OpenSim ignores unknown \
+                         properties too; check the spelling)",
+                        node.tag()
+                    ),
+                );
             }
         }
     }
