@@ -531,3 +531,28 @@ fn absurd_nesting_is_an_error_not_a_stack_overflow() {
     assert_eq!(e.kind, ErrorKind::InvalidValue, "{e}");
     assert!(e.message.contains("nested deeper"), "{e}");
 }
+
+#[test]
+fn unsupported_list_is_complete_even_when_typing_stops_early() {
+    // The GimbalJoint's coordinate is referenced by the CoordinateLimitForce (which then dangles)
+    // before the unsupported force later in the file is reached by typing.
+    let t = model(
+        r#"<Body name="c"><mass>1</mass></Body>"#,
+        r#"<GimbalJoint name="g"><coordinates><Coordinate name="gq"/></coordinates></GimbalJoint>"#,
+        r#"<CoordinateLimitForce name="lim"><coordinate>gq</coordinate></CoordinateLimitForce>
+<FooForce name="late"/>"#,
+        "",
+    );
+    let e = err(&t);
+    assert_eq!(e.kind, ErrorKind::Unsupported, "{e}");
+    let types: Vec<&str> = e.unsupported.iter().map(|u| u.type_name.as_str()).collect();
+    assert_eq!(types, ["GimbalJoint", "FooForce"], "{e}");
+    // With allow_unsupported the dangling reference is the error, and it mentions the skip.
+    let opts = ReadOptions {
+        allow_unsupported: true,
+        ..ReadOptions::default()
+    };
+    let e = read_str(&t, "t.osim", &opts).expect_err("dangling");
+    assert_eq!(e.kind, ErrorKind::DanglingReference, "{e}");
+    assert!(e.message.contains("GimbalJoint[g]"), "{e}");
+}

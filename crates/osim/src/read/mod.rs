@@ -14,6 +14,7 @@ mod forces;
 mod frames;
 pub(crate) mod function;
 mod joints;
+mod prescan;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -484,7 +485,8 @@ impl<'a> Reader<'a> {
     }
 
     /// Turns the typing outcome into the report or the error to return.
-    fn finish(self, outcome: Res<()>) -> Result<ReadReport, OsimError> {
+    fn finish(mut self, outcome: Res<()>) -> Result<ReadReport, OsimError> {
+        self.unsupported.sort_by_key(|u| u.pos);
         let unsupported_error = |list: &[Unsupported]| {
             let mut msg = format!(
                 "{} unsupported component{} (use --allow-unsupported / ReadOptions::allow_unsupported to skip them):",
@@ -550,6 +552,14 @@ impl<'a> Reader<'a> {
 
     /// Records an unsupported component.
     pub fn unsupported(&mut self, node: &Node, expected: &str) {
+        let pos = node.pos();
+        if self
+            .unsupported
+            .iter()
+            .any(|u| u.pos == pos && u.type_name == node.tag())
+        {
+            return;
+        }
         self.unsupported.push(Unsupported {
             type_name: node.tag().to_string(),
             name: node.name().to_string(),
@@ -830,6 +840,8 @@ impl<'a> Reader<'a> {
             ],
             "Model",
         );
+        // Every unsupported type in the sets, before typing can stop at another error.
+        self.prescan_unsupported(model);
         // Pass 1: frames.
         self.read_frames(model)?;
         // Pass 2: the rest, in dependency order.
