@@ -97,10 +97,44 @@ fn inspect_error_is_located_and_exits_2() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.starts_with("error: "), "{err}");
     assert!(err.contains("bad.osim:3:"), "{err}");
-    assert!(
-        err.contains("Model/BodySet/objects/Body[b]/mass"),
-        "{err}"
-    );
+    assert!(err.contains("Model/BodySet/objects/Body[b]/mass"), "{err}");
     assert!(err.contains("expected a number"), "{err}");
     assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn allow_unsupported_skips_and_lists() {
+    let dir = std::env::temp_dir().join(format!("handsim-cli-unsup-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let file = dir.join("unsup.osim");
+    std::fs::write(
+        &file,
+        "<OpenSimDocument Version=\"40000\"><Model name=\"m\">\n<ForceSet name=\"forceset\"><objects>\n\
+         <FooForce name=\"f\"/>\n</objects></ForceSet></Model></OpenSimDocument>\n",
+    )
+    .expect("write");
+    let run = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_handsim"))
+            .arg("inspect")
+            .arg(&file)
+            .args(extra)
+            .output()
+            .expect("run handsim")
+    };
+    let strict = run(&[]);
+    let allowed = run(&["--allow-unsupported", "--json"]);
+    let text = run(&["--allow-unsupported"]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert_eq!(strict.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&strict.stderr);
+    assert!(
+        err.contains("unsup.osim:3:") && err.contains("FooForce"),
+        "{err}"
+    );
+    assert!(allowed.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&allowed.stdout).expect("JSON");
+    assert_eq!(v["unsupported"][0]["type"], "FooForce");
+    assert_eq!(v["unsupported"][0]["line"], 3);
+    let human = String::from_utf8_lossy(&text.stdout);
+    assert!(human.contains("unsupported (skipped) 1"), "{human}");
 }

@@ -29,7 +29,23 @@
 //! `file:line:col: Model/ForceSet/objects/Millard2012EquilibriumMuscle[FDS2]/max_isometric_force: expected a number …`.
 //! Component types the reader does not know are never skipped silently: by default they are an
 //! [`ErrorKind::Unsupported`] error listing all of them; with
-//! [`ReadOptions::allow_unsupported`] they are skipped and listed in [`ReadReport::unsupported`].
+//! [`ReadOptions::allow_unsupported`] they are skipped and listed in [`ReadReport::unsupported`]
+//! (a `PathWrap` onto a skipped wrap object is dropped with a warning; any other reference to a
+//! skipped component is still a dangling-reference error). An unknown *function* type inside a
+//! component cannot be skipped and is always an error.
+//!
+//! Policies worth knowing:
+//! * Property defaults are OpenSim 4.6's constructed defaults (e.g. an absent TransformAxis
+//!   function is `Constant(0)`, a Millard `default_fiber_length` is 0.1 m). Values are kept as
+//!   written; OpenSim's load-time fix-ups of muscle curves are the muscle model's business.
+//! * Duplicate names among siblings, and duplicate coordinate names anywhere, are errors
+//!   (OpenSim renames the second one, making name references ambiguous).
+//! * Missing display meshes are warnings; a missing `ContactMesh` file is an error.
+//! * Property elements nothing reads (e.g. a misspelt `<max_isometric_forc>`) are warnings;
+//!   OpenSim ignores them silently.
+//! * `file="x.xml"` on an object element reads that object from `x.xml` in the model's folder.
+//! * Coordinates are numbered model-wide in joint order and, within a CustomJoint, in order of
+//!   first appearance in the SpatialTransform (OpenSim's CoordinateSet order).
 #![warn(missing_docs)]
 
 mod constraint;

@@ -55,8 +55,9 @@ pub struct Model {
     pub ground: Ground,
     /// Bodies of the `BodySet`, in document order.
     pub bodies: Vec<Body>,
-    /// Every `PhysicalOffsetFrame` of the model (in joints, forces, constraints, `components`,
-    /// on bodies), in document order.
+    /// Every `PhysicalOffsetFrame` of the model, in this order: those under ground, under each
+    /// body, in the model's `components`, in the `ComponentSet`, then those owned by joints,
+    /// constraints and forces (each group in document order).
     pub offset_frames: Vec<OffsetFrame>,
     /// Joints of the `JointSet`, in document order.
     pub joints: Vec<Joint>,
