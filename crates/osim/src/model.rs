@@ -39,9 +39,10 @@ pub struct Model {
     /// `Version` attribute of `<OpenSimDocument>` as found in the file (10500 if there was no
     /// `OpenSimDocument` root). Files older than 40000 were upgraded before typing.
     pub document_version: u32,
-    /// `credits` (informational).
+    /// `credits` (informational; whitespace condensed as OpenSim reads it; absent ⇒ OpenSim's
+    /// default author list).
     pub credits: String,
-    /// `publications` (informational).
+    /// `publications` (informational; whitespace condensed; absent ⇒ OpenSim's placeholder).
     pub publications: String,
     /// `length_units` (informational, default `meters`).
     pub length_units: String,

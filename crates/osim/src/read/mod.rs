@@ -814,14 +814,20 @@ impl<'a> Reader<'a> {
     /// The whole `<Model>`.
     fn read_model(&mut self, model: &Node<'a>) -> Res<()> {
         self.m.name = model.name().to_string();
-        self.m.credits = model
-            .child("credits")
-            .map_or(String::new(), |c| c.text().to_string());
-        self.m.publications = model
-            .child("publications")
-            .map_or(String::new(), |c| c.text().to_string());
-        self.m.length_units = model.str_or("length_units", "meters");
-        self.m.force_units = model.str_or("force_units", "N");
+        // String properties as OpenSim reads them: whitespace runs condensed to one space;
+        // absent ⇒ the constructed default, present but empty ⇒ "".
+        let text_or = |tag: &str, default: &str| {
+            model
+                .child(tag)
+                .map_or(default.to_string(), |c| condense(c.text()))
+        };
+        self.m.credits = text_or(
+            "credits",
+            "Frank Anderson, Peter Loan, Ayman Habib, Ajay Seth, Michael Sherman",
+        );
+        self.m.publications = text_or("publications", "List of publications related to model...");
+        self.m.length_units = text_or("length_units", "meters");
+        self.m.force_units = text_or("force_units", "N");
         self.m.gravity = model.vec_or("gravity", [0.0, -9.80665, 0.0])?;
         self.m.assembly_accuracy = model.f64_or("assembly_accuracy", 1e-9)?;
         self.check_children(
@@ -863,6 +869,12 @@ pub(crate) fn set_objects<'a>(model: &Node<'a>, set_tag: &str) -> Vec<Node<'a>> 
         .and_then(|s| s.child("objects"))
         .map(|o| o.children().collect())
         .unwrap_or_default()
+}
+
+/// Text with every whitespace run replaced by one space and no leading/trailing whitespace (how
+/// OpenSim's XML layer returns string property values).
+pub(crate) fn condense(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// `a, b, c` (at most 12, then `…`).
