@@ -159,7 +159,8 @@ pub struct FunctionBasedBushingForce {
 pub struct ExpressionBasedCoordinateForce {
     /// Index into [`crate::Model::coordinates`].
     pub coordinate: usize,
-    /// `expression` as written (default `0.0`), Lepton syntax with variables `q`, `qdot`.
+    /// `expression` with all whitespace removed, as OpenSim keeps it (default `0.0`); Lepton
+    /// syntax with variables `q` (rad or m) and `qdot`.
     pub expression: String,
 }
 

@@ -233,11 +233,6 @@ impl<'a> Node<'a> {
         self.prop(tag).map(|c| c.text())
     }
 
-    /// String property (trimmed) or `default`.
-    pub fn str_or(&self, tag: &str, default: &str) -> String {
-        self.str_prop(tag).unwrap_or(default).to_string()
-    }
-
     /// The element's position (for reports).
     pub fn pos(&self) -> crate::xml::Pos {
         self.el.pos

@@ -165,7 +165,10 @@ impl<'a> Reader<'a> {
             "ExpressionBasedCoordinateForce" => {
                 let e = ExpressionBasedCoordinateForce {
                     coordinate: self.coordinate_prop(f, "coordinate")?,
-                    expression: f.str_or("expression", "0.0"),
+                    // OpenSim removes all whitespace from the expression when it reads it.
+                    expression: f
+                        .str_prop("expression")
+                        .map_or("0.0".to_string(), |e| e.split_whitespace().collect()),
                 };
                 self.check_children(f, &[], "ExpressionBasedCoordinateForce");
                 ForceKind::ExpressionBasedCoordinate(e)
