@@ -4,7 +4,10 @@
 //! this crate builds the multibody system through Simbody and runs simulations.
 #![warn(missing_docs)]
 
+pub mod model;
 pub mod simbody;
+
+pub use model::{BuildError, Model, State, StateError};
 
 pub use handsim_functions as functions;
 pub use handsim_osim as osim;
