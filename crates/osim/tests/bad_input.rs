@@ -556,3 +556,25 @@ fn unsupported_list_is_complete_even_when_typing_stops_early() {
     assert_eq!(e.kind, ErrorKind::DanglingReference, "{e}");
     assert!(e.message.contains("GimbalJoint[g]"), "{e}");
 }
+
+#[test]
+fn clamped_default_outside_range_is_rejected_like_opensim() {
+    let t = model("", "", "", "").replace(
+        "<range>-1 1</range>",
+        "<default_value>1.5</default_value><range>-1 1</range><clamped>true</clamped>",
+    );
+    let e = err(&t);
+    assert_at(
+        &e,
+        ErrorKind::InvalidValue,
+        line_of(&t, "<default_value>1.5"),
+        "Coordinate[q]/default_value",
+        "outside its range",
+    );
+    // Unclamped, the same default is fine (OpenSim loads it).
+    let t = model("", "", "", "").replace(
+        "<range>-1 1</range>",
+        "<default_value>1.5</default_value><range>-1 1</range>",
+    );
+    assert_eq!(ok(&t).model.coordinates[0].default_value, 1.5);
+}

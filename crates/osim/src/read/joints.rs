@@ -377,15 +377,18 @@ impl<'a> Reader<'a> {
                 format!("range minimum {} exceeds maximum {}", range[0], range[1]),
             );
         }
+        // OpenSim rejects a clamped coordinate whose default lies outside its range (± √ε).
         let tol = f64::EPSILON.sqrt();
-        if coord.clamped && !(range[0] - tol..=range[1] + tol).contains(&coord.default_value) {
-            self.warn(
-                c,
+        if coord.clamped && !(range[0] - tol..range[1] + tol).contains(&coord.default_value) {
+            let at = c.child("default_value").unwrap_or(c.clone());
+            return Err(at.err(
+                ErrorKind::InvalidValue,
                 format!(
-                    "clamped coordinate {name:?} has default_value {} outside its range [{}, {}]",
+                    "clamped coordinate {name:?} has default_value {} outside its range [{}, {}] \
+                     (OpenSim refuses to load this)",
                     coord.default_value, range[0], range[1]
                 ),
-            );
+            ));
         }
         if coord.prescribed && coord.prescribed_function.is_none() {
             self.warn(c, format!("coordinate {name:?} is prescribed but has no prescribed_function; OpenSim ignores the flag"));
