@@ -192,6 +192,14 @@ impl Model {
         self.coordinates.iter().position(|c| c.name == name)
     }
 
+    /// The absolute component path of coordinate `i`, `/jointset/<joint>/<coordinate>` (the
+    /// prefix of its state variables `…/value` and `…/speed` in OpenSim storage files).
+    pub fn coordinate_path(&self, i: usize) -> Option<String> {
+        let c = self.coordinates.get(i)?;
+        let j = self.joints.get(c.joint)?;
+        Some(format!("/jointset/{}/{}", j.name, c.name))
+    }
+
     /// Index of the force named `name`.
     pub fn force_index(&self, name: &str) -> Option<usize> {
         self.forces.iter().position(|f| f.name() == name)

@@ -67,6 +67,11 @@ fn defaults_of_absent_properties() {
     );
     assert!(!c.clamped && !c.locked && !c.prescribed && !c.is_free_to_satisfy_constraints);
     assert_eq!(c.motion_type, MotionType::Translational);
+    assert_eq!(
+        m.coordinate_path(0).as_deref(),
+        Some("/jointset/s/s_coord_0")
+    );
+    assert_eq!(m.coordinate_path(1), None);
 
     let ForceKind::Millard2012(mil) = &m.forces[0].kind else {
         panic!()
