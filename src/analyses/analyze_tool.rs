@@ -1,0 +1,361 @@
+//! The AnalyzeTool loop with a coordinates file: for every frame, pose the model, assemble it
+//! as OpenSim does, and record MuscleAnalysis (lengths, moment arms) and BodyKinematics
+//! (mass-centre positions and orientations) rows.
+//!
+//! Per frame k (OpenSim `SimbodyEngine::formCompleteStorages` then `AnalyzeTool::run`):
+//! 1. q ← the motion's q(t_k), u ← the spline speeds u(t_k) (every coordinate, dependent ones
+//!    at 0 when the file has no column for them), time ← t_k;
+//! 2. `Model::assemble` (couplers, locks, loops; independent coordinates tracked at their
+//!    values) — OpenSim assembles each frame twice (once while forming the states, once in
+//!    the analysis loop, starting from the first result); [`AnalyzeOptions::assembly_passes`];
+//! 3. realize; record: Length = path length of each selected muscle; MomentArm_c = moment arm
+//!    of each selected muscle about coordinate c; Positions = body mass centres and
+//!    body-fixed XYZ angles (see [`super::body_kinematics`]); optionally the path lengthening
+//!    speeds (a handsim extra, see [`AnalyzeOptions::lengthening_speeds`]).
+//!
+//! Frames are independent (each assembly starts from the frame's own q), so they are split
+//! over [`AnalyzeOptions::threads`] threads, one [`State`] each; the results do not depend on
+//! the thread count.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use crate::model::{Model, State};
+
+use super::body_kinematics;
+use super::coordinate_motion::CoordinateMotion;
+use super::error::{AnalysisError, Result};
+use super::muscle_analysis::{self, Selection};
+use super::storage_file::StorageFile;
+
+/// What to compute and how to name it.
+#[derive(Clone, Debug)]
+pub struct AnalyzeOptions {
+    /// Prefix of the output file names (OpenSim: the AnalyzeTool's name, which the GUI sets to
+    /// the model's name); `None` = the model's name.
+    pub name: Option<String>,
+    /// Muscles to report (OpenSim `muscle_list`, default `all`).
+    pub muscles: Selection,
+    /// Coordinates to write moment-arm files for (`moment_arm_coordinate_list`, default `all`).
+    pub moment_arm_coordinates: Selection,
+    /// Write the `MomentArm_*` files (OpenSim `compute_moments`, default true).
+    pub moment_arms: bool,
+    /// Write `<name>_BodyKinematics_pos_global.sto` (default true).
+    pub body_kinematics: bool,
+    /// BodyKinematics angles in degrees (OpenSim's default `in_degrees = true`).
+    pub body_kinematics_in_degrees: bool,
+    /// Also write `<name>_MuscleAnalysis_LengtheningSpeed.sto` (handsim extra; not an OpenSim
+    /// file): dL/dt (m/s) of each selected muscle's path with the spline speeds u, projected
+    /// onto the velocity constraints by the assembly.
+    pub lengthening_speeds: bool,
+    /// How many times each frame is assembled (OpenSim: 2).
+    pub assembly_passes: usize,
+    /// Worker threads (0 or 1 = this thread only).
+    pub threads: usize,
+}
+
+impl Default for AnalyzeOptions {
+    fn default() -> Self {
+        AnalyzeOptions {
+            name: None,
+            muscles: Selection::All,
+            moment_arm_coordinates: Selection::All,
+            moment_arms: true,
+            body_kinematics: true,
+            body_kinematics_in_degrees: true,
+            lengthening_speeds: false,
+            assembly_passes: 2,
+            threads: 1,
+        }
+    }
+}
+
+/// The result tables, ready to be written.
+#[derive(Clone, Debug)]
+pub struct AnalyzeResults {
+    /// The output-name prefix.
+    pub name: String,
+    /// `Length`.
+    pub length: StorageFile,
+    /// `MomentArm_<coordinate>`, in the selection's order.
+    pub moment_arms: Vec<StorageFile>,
+    /// `Positions` (BodyKinematics), if requested.
+    pub body_positions: Option<StorageFile>,
+    /// `LengtheningSpeed`, if requested.
+    pub lengthening_speed: Option<StorageFile>,
+}
+
+impl AnalyzeResults {
+    /// `(file name, table)` of every output, in OpenSim's naming:
+    /// `<name>_MuscleAnalysis_<storage>.sto`, `<name>_BodyKinematics_pos_global.sto`.
+    pub fn files(&self) -> Vec<(String, &StorageFile)> {
+        let ma = |s: &StorageFile| format!("{}_MuscleAnalysis_{}.sto", self.name, s.name);
+        let mut v = vec![(ma(&self.length), &self.length)];
+        for s in &self.moment_arms {
+            v.push((ma(s), s));
+        }
+        if let Some(s) = &self.lengthening_speed {
+            v.push((ma(s), s));
+        }
+        if let Some(s) = &self.body_positions {
+            v.push((format!("{}_BodyKinematics_pos_global.sto", self.name), s));
+        }
+        v
+    }
+
+    /// Writes every file into `dir` (created if missing) with `precision` decimals, each
+    /// atomically; returns the paths written.
+    pub fn write(&self, dir: &Path, precision: usize) -> Result<Vec<PathBuf>> {
+        if !(1..=20).contains(&precision) {
+            return Err(AnalysisError::Options(format!(
+                "output precision must be 1..=20 decimals, got {precision}"
+            )));
+        }
+        std::fs::create_dir_all(dir).map_err(|e| AnalysisError::Write {
+            path: dir.to_path_buf(),
+            message: format!("cannot create the output folder: {e}"),
+        })?;
+        let mut written = Vec::new();
+        for (file, table) in self.files() {
+            let p = dir.join(file);
+            table.write(&p, precision)?;
+            written.push(p);
+        }
+        Ok(written)
+    }
+}
+
+/// Runs the analyses over every frame of `motion` (see the module documentation).
+/// `osim` must be the typed model `model` was built from.
+pub fn analyze(
+    osim: &handsim_osim::Model,
+    model: &Arc<Model>,
+    motion: &CoordinateMotion,
+    options: &AnalyzeOptions,
+) -> Result<AnalyzeResults> {
+    let muscles = muscle_analysis::select_muscles(osim, &options.muscles)?;
+    let coords = if options.moment_arms {
+        muscle_analysis::select_coordinates(osim, &options.moment_arm_coordinates)?
+    } else {
+        Vec::new()
+    };
+    if motion.coordinates.len() != model.coordinates().len()
+        || motion
+            .coordinates
+            .iter()
+            .zip(model.coordinates())
+            .any(|(a, b)| *a != b.name)
+    {
+        return Err(AnalysisError::Options(format!(
+            "the motion {} was mapped onto a different model than {:?}",
+            motion.source_name,
+            model.name()
+        )));
+    }
+    let plan = Plan::new(osim, model, &muscles, &coords, options)?;
+
+    // evaluate frames, in contiguous chunks per thread
+    let n = motion.num_frames();
+    let threads = options.threads.clamp(1, n.max(1));
+    let chunk = n.div_ceil(threads);
+    let rows: Vec<Result<Vec<FrameRow>>> = if threads == 1 {
+        vec![plan.frames(model, motion, 0..n)]
+    } else {
+        std::thread::scope(|s| {
+            let handles: Vec<_> = (0..threads)
+                .map(|k| {
+                    let range = (k * chunk).min(n)..((k + 1) * chunk).min(n);
+                    let plan = &plan;
+                    s.spawn(move || plan.frames(model, motion, range))
+                })
+                .collect();
+            handles
+                .into_iter()
+                .map(|h| {
+                    h.join().unwrap_or_else(|_| {
+                        Err(AnalysisError::Options("an analysis thread panicked".into()))
+                    })
+                })
+                .collect()
+        })
+    };
+
+    // collect into the storages
+    let name = options.name.clone().unwrap_or_else(|| osim.name.clone());
+    let mut length = muscle_analysis::length_storage(osim, &muscles);
+    let mut moment_arms: Vec<StorageFile> = coords
+        .iter()
+        .map(|&c| muscle_analysis::moment_arm_storage(osim, &muscles, &osim.coordinates[c].name))
+        .collect();
+    let mut body_positions = options
+        .body_kinematics
+        .then(|| body_kinematics::positions_storage(osim, options.body_kinematics_in_degrees));
+    let mut lengthening_speed = options.lengthening_speeds.then(|| {
+        let mut s = muscle_analysis::length_storage(osim, &muscles);
+        s.name = "LengtheningSpeed".to_string();
+        s
+    });
+    for chunk_rows in rows {
+        for row in chunk_rows? {
+            length.push_row(row.time, &row.lengths);
+            for (j, s) in moment_arms.iter_mut().enumerate() {
+                s.push_row(row.time, &row.moment_arms[j]);
+            }
+            if let Some(s) = body_positions.as_mut() {
+                s.push_row(row.time, &row.body_positions);
+            }
+            if let Some(s) = lengthening_speed.as_mut() {
+                s.push_row(row.time, &row.speeds);
+            }
+        }
+    }
+    Ok(AnalyzeResults {
+        name,
+        length,
+        moment_arms,
+        body_positions,
+        lengthening_speed,
+    })
+}
+
+/// One frame's recorded values.
+struct FrameRow {
+    time: f64,
+    lengths: Vec<f64>,
+    /// `[selected coordinate][selected muscle]`.
+    moment_arms: Vec<Vec<f64>>,
+    body_positions: Vec<f64>,
+    speeds: Vec<f64>,
+}
+
+/// Index maps from the user's selection to the simulator model.
+struct Plan<'a> {
+    osim: &'a handsim_osim::Model,
+    /// Path index of each selected muscle.
+    paths: Vec<usize>,
+    /// Coordinate index (simulator model) of each selected coordinate.
+    coords: Vec<usize>,
+    /// Simulator body index of each osim body.
+    bodies: Vec<usize>,
+    options: &'a AnalyzeOptions,
+}
+
+impl<'a> Plan<'a> {
+    fn new(
+        osim: &'a handsim_osim::Model,
+        model: &Model,
+        muscles: &[usize],
+        coords: &[usize],
+        options: &'a AnalyzeOptions,
+    ) -> Result<Plan<'a>> {
+        let missing = |what: &str, name: &str| {
+            AnalysisError::Options(format!(
+                "{what} {name:?} of the typed model is missing from the simulator model"
+            ))
+        };
+        let paths = muscles
+            .iter()
+            .map(|&f| {
+                let n = osim.forces[f].name();
+                model.path_index(n).ok_or_else(|| missing("muscle path", n))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let coords = coords
+            .iter()
+            .map(|&c| {
+                let n = &osim.coordinates[c].name;
+                model.coordinate_index(n).ok_or_else(|| missing("coordinate", n))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let bodies = (0..osim.bodies.len())
+            .map(|b| {
+                model
+                    .body_of_osim(b)
+                    .ok_or_else(|| missing("body", &osim.bodies[b].name))
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Plan {
+            osim,
+            paths,
+            coords,
+            bodies,
+            options,
+        })
+    }
+
+    fn frames(
+        &self,
+        model: &Arc<Model>,
+        motion: &CoordinateMotion,
+        range: std::ops::Range<usize>,
+    ) -> Result<Vec<FrameRow>> {
+        let mut st = State::new(Arc::clone(model)).map_err(|e| AnalysisError::Frame {
+            frame: range.start,
+            time: motion.times.get(range.start).copied().unwrap_or(f64::NAN),
+            message: format!("cannot create a state: {e}"),
+        })?;
+        let (np, nc) = (model.paths().len(), model.coordinates().len());
+        let mut all_ma = vec![0.0; if self.coords.is_empty() { 0 } else { np * nc }];
+        let mut rotations = vec![[[0.0; 3]; 3]; self.bodies.len()];
+        let mut origins = vec![[0.0; 3]; self.bodies.len()];
+        let mut rows = Vec::with_capacity(range.len());
+        for k in range {
+            let time = motion.times[k];
+            let fail = |message: String| AnalysisError::Frame {
+                frame: k,
+                time,
+                message,
+            };
+            st.set_time(time);
+            st.set_all_q(motion.q_frame(k)).map_err(|e| fail(e.to_string()))?;
+            st.set_all_u(motion.u_frame(k)).map_err(|e| fail(e.to_string()))?;
+            for _ in 0..self.options.assembly_passes {
+                st.assemble()
+                    .map_err(|e| fail(format!("assembly failed: {e}")))?;
+            }
+            st.realize().map_err(|e| fail(e.to_string()))?;
+            let lengths = self.paths.iter().map(|&p| st.path_length(p)).collect();
+            let mut moment_arms = Vec::with_capacity(self.coords.len());
+            if !self.coords.is_empty() {
+                st.moment_arms(&mut all_ma)
+                    .map_err(|e| fail(format!("moment arms: {e}")))?;
+                for &c in &self.coords {
+                    moment_arms.push(self.paths.iter().map(|&p| all_ma[p * nc + c]).collect());
+                }
+            }
+            let mut body_positions = Vec::new();
+            if self.options.body_kinematics {
+                let t = st.body_transforms();
+                for (b, &sb) in self.bodies.iter().enumerate() {
+                    let x = &t[12 * sb..12 * sb + 12];
+                    rotations[b] = [[x[0], x[1], x[2]], [x[3], x[4], x[5]], [x[6], x[7], x[8]]];
+                    origins[b] = [x[9], x[10], x[11]];
+                }
+                body_kinematics::positions_row(
+                    self.osim,
+                    &rotations,
+                    &origins,
+                    self.options.body_kinematics_in_degrees,
+                    &mut body_positions,
+                );
+            }
+            let mut speeds = Vec::new();
+            if self.options.lengthening_speeds {
+                for &p in &self.paths {
+                    speeds.push(
+                        st.lengthening_speed(p)
+                            .map_err(|e| fail(format!("lengthening speed: {e}")))?,
+                    );
+                }
+            }
+            rows.push(FrameRow {
+                time,
+                lengths,
+                moment_arms,
+                body_positions,
+                speeds,
+            });
+        }
+        Ok(rows)
+    }
+}

@@ -1,0 +1,34 @@
+//! OpenSim's AnalyzeTool with a coordinates file, for the analyses that are pure kinematics:
+//! `MuscleAnalysis` (muscle-tendon lengths and moment arms) and `BodyKinematics` (body
+//! mass-centre positions and orientations), written in OpenSim's own file layout so the two
+//! can be diffed.
+//!
+//! ```no_run
+//! use std::sync::Arc;
+//! use handsim::analyses::{analyze, AnalyzeOptions, CoordinateMotion, MotionOptions};
+//!
+//! let osim = handsim::osim::read("model.osim", &Default::default())?.model;
+//! let model = Arc::new(handsim::Model::build(&osim)?);
+//! let motion = CoordinateMotion::read(&osim, "motion.mot".as_ref(), &MotionOptions::default())?;
+//! let results = analyze(&osim, &model, &motion, &AnalyzeOptions::default())?;
+//! results.write("results".as_ref(), 8)?; // OpenSim's default output precision
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
+//! Modules: [`coordinate_motion`] (columns → q, degrees, GCV-spline speeds), [`lowpass`]
+//! (OpenSim's padding + IIR filter), [`analyze_tool`] (the per-frame loop), [`muscle_analysis`],
+//! [`body_kinematics`], [`storage_file`] (OpenSim's legacy `Storage` text layout).
+
+pub mod analyze_tool;
+pub mod body_kinematics;
+pub mod coordinate_motion;
+mod error;
+pub mod lowpass;
+pub mod muscle_analysis;
+pub mod storage_file;
+
+pub use analyze_tool::{analyze, AnalyzeOptions, AnalyzeResults};
+pub use coordinate_motion::{CoordinateMotion, MissingColumns, MotionOptions, MotionReport};
+pub use error::{AnalysisError, Result};
+pub use muscle_analysis::Selection;
+pub use storage_file::StorageFile;
