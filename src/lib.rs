@@ -4,6 +4,7 @@
 //! this crate builds the multibody system through Simbody and runs simulations.
 #![warn(missing_docs)]
 
+pub mod analyses;
 pub mod model;
 pub mod simbody;
 
