@@ -263,6 +263,17 @@ impl State {
         Ok(())
     }
 
+    /// Largest absolute position-constraint error (rad or m) at the current q (0 without
+    /// enabled position constraints). Not allocation-free; for checks and tests.
+    pub fn max_position_constraint_error(&mut self) -> Result<f64, StateError> {
+        self.push()?;
+        let model = Arc::clone(&self.model);
+        model.system.realize(&mut self.sim, Stage::Position)?;
+        let mut err = vec![0.0; self.sim.n_q_err()];
+        self.sim.q_err(&mut err)?;
+        Ok(err.iter().fold(0.0, |m, e| m.max(e.abs())))
+    }
+
     /// Realizes the posture (Simbody to Stage::Velocity) and computes every body pose and
     /// velocity and every path (current points, length). Cheap if nothing changed.
     pub fn realize(&mut self) -> Result<(), StateError> {
