@@ -173,10 +173,14 @@ impl LineIndex {
     }
 }
 
+/// Deepest element nesting accepted. Real OpenSim models nest about 12 levels; the cap keeps
+/// hostile input from overflowing the stack in the tree's recursive `Drop` and `Clone`.
+pub const MAX_DEPTH: usize = 256;
+
 /// Parses `text` (the contents of `file`) into a [`Document`].
 ///
 /// Errors: invalid XML, mismatched or unclosed tags (including a truncated file), no root
-/// element, or bytes that are not UTF-8. Each error carries the position.
+/// element, nesting deeper than [`MAX_DEPTH`], or bytes that are not UTF-8. Each error carries the position.
 pub fn parse(text: &[u8], file: &Path) -> Result<Document, XmlError> {
     let index = LineIndex::new(text);
     let file_label = file.display().to_string();
@@ -225,6 +229,12 @@ pub fn parse(text: &[u8], file: &Path) -> Result<Document, XmlError> {
                 if matches!(event, Event::Empty(_)) {
                     attach(&mut stack, &mut root, el).map_err(|m| err(tag_offset, m))?;
                 } else {
+                    if stack.len() >= MAX_DEPTH {
+                        return Err(err(
+                            tag_offset,
+                            format!("elements nested deeper than {MAX_DEPTH} levels"),
+                        ));
+                    }
                     stack.push(el);
                 }
             }
@@ -315,6 +325,13 @@ mod tests {
     fn mismatched_end_tag_is_error() {
         let e = p("<a><b></c></a>").unwrap_err();
         assert_eq!(e.pos.line, 1);
+    }
+
+    #[test]
+    fn absurdly_deep_nesting_is_an_error_not_a_stack_overflow() {
+        let deep = "<a>".repeat(100_000);
+        let e = p(&deep).unwrap_err();
+        assert!(e.message.contains("nested deeper"), "{e}");
     }
 
     #[test]
