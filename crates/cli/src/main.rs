@@ -4,9 +4,16 @@
 //! * `handsim inspect MODEL [--json] [--allow-unsupported]` — what a `.osim` model contains
 //!   (see [`inspect`] and `crates/cli/README.md` for the JSON schema `handsim.inspect/1`).
 //!
+//! * `handsim analyze --model M --coordinates MOT --out DIR [...]` — OpenSim AnalyzeTool
+//!   MuscleAnalysis lengths/moment arms and BodyKinematics positions (see [`analyze`]).
+//! * `handsim bench paths --model M [--repeat N] [--threads T] [--compare-opensim]` — path
+//!   evaluation speed, and the ratio to OpenSim (see [`bench`]).
+//!
 //! Errors are printed as `error: <located message>` on stderr with exit code 2.
 #![warn(missing_docs)]
 
+mod analyze;
+mod bench;
 mod inspect;
 
 use std::path::PathBuf;
@@ -39,6 +46,18 @@ enum Command {
         #[arg(long)]
         allow_unsupported: bool,
     },
+    /// OpenSim AnalyzeTool on a coordinates file: MuscleAnalysis Length and MomentArm files,
+    /// BodyKinematics positions, in OpenSim's file layout.
+    Analyze(analyze::Args),
+    /// Benchmarks against OpenSim.
+    #[command(subcommand)]
+    Bench(BenchCommand),
+}
+
+#[derive(Subcommand, Debug)]
+enum BenchCommand {
+    /// Path lengths, lengthening speeds and moment arms at one posture (vs OpenSim's time).
+    Paths(bench::PathsArgs),
 }
 
 fn main() -> ExitCode {
@@ -49,6 +68,8 @@ fn main() -> ExitCode {
             json,
             allow_unsupported,
         } => inspect::run(&model, json, allow_unsupported),
+        Command::Analyze(args) => analyze::run(&args),
+        Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

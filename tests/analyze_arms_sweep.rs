@@ -1,0 +1,222 @@
+//! `handsim::analyses` against OpenSim 4.6's AnalyzeTool on the ARMS sweep
+//! (`tests/reference/analyze`, made by `tools/oracle/muscle_analysis.py`): every column of the
+//! Length file, of the 23 MomentArm files and of the BodyKinematics positions file.
+//!
+//! Tolerances, and why they are not 1e-7 m: OpenSim assembles each frame with Simbody's
+//! Assembler, whose optimiser stops at `assembly_accuracy` = 1e-9 on its cost, not on the
+//! coordinates: at t = 0.7375 one OpenSim `assemble` leaves `4cmc_flexion` 7.2e-6 rad and
+//! `flexion` 1.2e-8 rad away from their targets (measured with the OpenSim API). AnalyzeTool
+//! also `track`s each frame from the previous frame's solution (twice over the motion), so its
+//! q carries that history; handsim assembles each frame afresh. The oracle measured the same
+//! spread inside OpenSim: its own API posing vs its AnalyzeTool output differs by up to
+//! 2.11e-7 m in length (`arms_sweep_info.json`, `cross_check`). Hence:
+//! * lengths: 5e-7 m (measured worst 2.11e-7 m, at the first/last frame, as OpenSim's own);
+//! * moment arms: 1e-5 m absolute or 0.1 % relative (the tolerance; measured worst
+//!   1.24e-6 m, `deviation`/ECU);
+//! * body mass-centre positions: 2e-6 m (measured 8.1e-7 m); orientations 1e-2° (measured
+//!   2.6e-3° on `fifthmc`, whose CMC5 coupler amplifies the 7e-6 rad of `4cmc_flexion`).
+//! Everything that does not go through the assembler is exact: the header and label lines are
+//! byte-identical to OpenSim's and so is the time column.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use handsim::analyses::{
+    analyze, AnalyzeOptions, CoordinateMotion, MotionOptions, Selection, StorageFile,
+};
+
+fn reference_dir() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/analyze"))
+}
+
+fn arms_model() -> Option<PathBuf> {
+    let dir = std::env::var_os("HANDSIM_SHARED_MODELS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/models")));
+    let p = dir.join("arms/Hand_Wrist_Model_for_development.osim");
+    if p.is_file() {
+        Some(p)
+    } else {
+        eprintln!(
+            "SKIPPED: ARMS model not found at {} (set HANDSIM_SHARED_MODELS)",
+            p.display()
+        );
+        None
+    }
+}
+
+struct Sto {
+    header: String,
+    labels: Vec<String>,
+    times_text: Vec<String>,
+    rows: Vec<Vec<f64>>,
+}
+
+fn parse(text: &str) -> Sto {
+    let end = text.find("endheader\n").expect("endheader") + "endheader\n".len();
+    let mut lines = text[end..].lines();
+    let labels_line = lines.next().expect("labels");
+    let mut times_text = Vec::new();
+    let mut rows = Vec::new();
+    for l in lines {
+        let f: Vec<&str> = l.split('\t').collect();
+        times_text.push(f[0].to_string());
+        rows.push(f[1..].iter().map(|x| x.trim().parse().unwrap()).collect());
+    }
+    Sto {
+        header: format!("{}{labels_line}\n", &text[..end]),
+        labels: labels_line.split('\t').skip(1).map(str::to_string).collect(),
+        times_text,
+        rows,
+    }
+}
+
+/// Compares one file; returns (worst absolute error, column, row).
+fn compare(
+    name: &str,
+    ours: &StorageFile,
+    reference: &Path,
+    tolerance: &dyn Fn(&str, f64, f64) -> bool,
+    only: &dyn Fn(&str) -> bool,
+) -> (f64, String, usize) {
+    let theirs = parse(&std::fs::read_to_string(reference).expect("reference file"));
+    let mine = parse(&ours.to_text(17));
+    assert_eq!(mine.header, theirs.header, "{name}: header differs");
+    assert_eq!(mine.times_text, theirs.times_text, "{name}: times differ");
+    let mut worst = (0.0, String::new(), 0);
+    let mut failures = Vec::new();
+    for (j, label) in theirs.labels.iter().enumerate() {
+        if !only(label) {
+            continue;
+        }
+        let mut col_worst = (0.0f64, 0usize);
+        for (k, (a, b)) in mine.rows.iter().zip(&theirs.rows).enumerate() {
+            let d = (a[j] - b[j]).abs();
+            if !tolerance(label, a[j], b[j]) {
+                failures.push(format!("{label} row {k}: {} vs OpenSim {}", a[j], b[j]));
+            }
+            if d > col_worst.0 {
+                col_worst = (d, k);
+            }
+        }
+        if col_worst.0 > worst.0 {
+            worst = (col_worst.0, label.clone(), col_worst.1);
+        }
+    }
+    println!(
+        "{name}: worst |handsim − OpenSim| = {:.3e} ({} at t = {})",
+        worst.0,
+        worst.1,
+        theirs.times_text[worst.2].trim()
+    );
+    assert!(
+        failures.is_empty(),
+        "{name}: {} values outside tolerance, first: {}",
+        failures.len(),
+        failures[..failures.len().min(5)].join("; ")
+    );
+    worst
+}
+
+#[test]
+fn analyze_matches_opensim_analyze_tool_on_the_arms_sweep() {
+    let Some(model_path) = arms_model() else {
+        return;
+    };
+    let dir = reference_dir();
+    let info: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("arms_sweep_info.json")).unwrap())
+            .unwrap();
+    let coords: Vec<String> = info["analyze_tool"]["MuscleAnalysis"]["coordinates"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_str().unwrap().to_string())
+        .collect();
+
+    let osim = handsim::osim::read(&model_path, &Default::default())
+        .unwrap()
+        .model;
+    let model = Arc::new(handsim::Model::build(&osim).unwrap());
+    let motion = CoordinateMotion::read(
+        &osim,
+        &dir.join("arms_sweep.mot"),
+        &MotionOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(motion.report.not_converted, ["deviation", "flexion"]);
+    let options = AnalyzeOptions {
+        name: Some("arms_sweep".into()),
+        moment_arm_coordinates: Selection::Names(coords.clone()),
+        threads: 2,
+        ..AnalyzeOptions::default()
+    };
+    let results = analyze(&osim, &model, &motion, &options).unwrap();
+    let files = results.files();
+    assert_eq!(files.len(), 2 + coords.len());
+
+    let length_tol = |_: &str, a: f64, b: f64| (a - b).abs() <= 5e-7;
+    let ma_tol = |_: &str, a: f64, b: f64| (a - b).abs() <= 1e-5 || (a - b).abs() <= 1e-3 * b.abs();
+    let bk_tol = |label: &str, a: f64, b: f64| {
+        if label.ends_with("_Ox") || label.ends_with("_Oy") || label.ends_with("_Oz") {
+            (a - b).abs() <= 1e-2
+        } else {
+            (a - b).abs() <= 2e-6
+        }
+    };
+    let mut worst_ma: (f64, String) = (0.0, String::new());
+    for (file, table) in &files {
+        let reference = dir.join(file);
+        assert!(reference.is_file(), "no OpenSim reference {file}");
+        if file.ends_with("_Length.sto") {
+            compare(file, table, &reference, &length_tol, &|_| true);
+        } else if file.contains("_MomentArm_") {
+            let w = compare(file, table, &reference, &ma_tol, &|_| true);
+            if w.0 > worst_ma.0 {
+                worst_ma = (w.0, format!("{file} {}", w.1));
+            }
+        } else {
+            let angle = |l: &str| l.ends_with("_Ox") || l.ends_with("_Oy") || l.ends_with("_Oz");
+            print!("positions (m) ");
+            compare(file, table, &reference, &bk_tol, &|l| !angle(l));
+            print!("orientations (deg) ");
+            compare(file, table, &reference, &bk_tol, &angle);
+        }
+    }
+    println!("worst moment-arm difference over all files: {:.3e} m ({})", worst_ma.0, worst_ma.1);
+}
+
+#[test]
+fn thread_count_does_not_change_results() {
+    // Exact: frames are independent and each is computed the same way on any thread.
+    let Some(model_path) = arms_model() else {
+        return;
+    };
+    let osim = handsim::osim::read(&model_path, &Default::default())
+        .unwrap()
+        .model;
+    let model = Arc::new(handsim::Model::build(&osim).unwrap());
+    let motion = CoordinateMotion::read(
+        &osim,
+        &reference_dir().join("arms_sweep.mot"),
+        &MotionOptions {
+            final_time: Some(0.1),
+            ..MotionOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(motion.num_frames(), 9);
+    let run = |threads| {
+        let options = AnalyzeOptions {
+            moment_arm_coordinates: Selection::Names(vec!["flexion".into()]),
+            threads,
+            ..AnalyzeOptions::default()
+        };
+        analyze(&osim, &model, &motion, &options).unwrap()
+    };
+    let (a, b) = (run(1), run(3));
+    assert_eq!(a.length, b.length);
+    assert_eq!(a.moment_arms, b.moment_arms);
+    assert_eq!(a.body_positions, b.body_positions);
+    assert_eq!(a.name, osim.name, "default prefix is the model name");
+}
