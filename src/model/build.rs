@@ -435,6 +435,7 @@ impl Model {
         let mut model = Model {
             name: osim.name.clone(),
             system,
+            description: desc,
             bodies,
             coordinates,
             constraints: infos,

@@ -44,7 +44,7 @@ use std::collections::HashMap;
 use handsim_osim::MotionType;
 use handsim_path::PathDefinition;
 
-use crate::simbody::{BodyRef, CoordinateRef, SimbodyError, System};
+use crate::simbody::{BodyRef, CoordinateRef, MultibodyDescription, SimbodyError, System};
 
 pub use function_adapter::OpenSimFunction;
 pub use state::State;
@@ -206,10 +206,12 @@ pub fn pose_index(body: BodyRef) -> usize {
 
 /// The simulator model: a Simbody system built from an OpenSim model, its coordinate table,
 /// constraints and paths. Immutable and `Send + Sync`; all per-simulation data lives in
-/// [`State`].
+/// [`State`] (which also owns its own Simbody system built from [`Model::description`], since
+/// Simbody's coupler constraints are not safe to evaluate concurrently; see [`Model::system`]).
 pub struct Model {
     pub(crate) name: String,
     pub(crate) system: System,
+    pub(crate) description: MultibodyDescription,
     pub(crate) bodies: Vec<BodyInfo>,
     pub(crate) coordinates: Vec<CoordinateInfo>,
     pub(crate) constraints: Vec<ConstraintInfo>,
@@ -239,9 +241,21 @@ impl Model {
     pub fn name(&self) -> &str {
         &self.name
     }
-    /// The Simbody system.
+    /// The model's Simbody system, for its layout (nq, nu, q/u indices, mobility ranges).
+    ///
+    /// Every [`State`] realizes its own copy built from the same description: Simbody keeps
+    /// scratch storage inside some constraint implementations (`CoordinateCoupler` has a
+    /// `mutable Vector temp` it fills in every error evaluation), so two threads realizing
+    /// states of *one* system race on it (observed: non-identical results and failing
+    /// projections in `tests/model_build_threads.rs`). Do not realize states of this system
+    /// from several threads at once.
     pub fn system(&self) -> &System {
         &self.system
+    }
+
+    /// The plain-data description the systems are built from.
+    pub fn description(&self) -> &MultibodyDescription {
+        &self.description
     }
     /// Bodies in Simbody order.
     pub fn bodies(&self) -> &[BodyInfo] {

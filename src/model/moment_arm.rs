@@ -29,7 +29,7 @@ impl State {
             return Ok(());
         }
         let model = Arc::clone(&self.model);
-        let sys = model.system();
+        let sys = &self.system;
         let nu = sys.nu();
         let c = &model.coordinates()[i];
         let scratch = &mut self.scratch;
@@ -61,7 +61,7 @@ impl State {
     /// Q = Jᵀ·F + τ of path `p` under unit tension into `self.generalized`.
     fn unit_tension_forces(&mut self, p: usize) -> Result<(), StateError> {
         let model = Arc::clone(self.model());
-        let sys = model.system();
+        let sys = &self.system;
         let path = &model.paths()[p];
         self.workspaces[p]
             .compute_forces(&path.definition, &self.poses, &self.cq, 1.0)

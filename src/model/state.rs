@@ -7,7 +7,7 @@ use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vect
 
 use super::{Model, StateError};
 use crate::simbody::{
-    pose, AssemblySpec, RestrictedCoordinate, Stage, State as SimState, TrackedCoordinate,
+    pose, AssemblySpec, RestrictedCoordinate, Stage, State as SimState, System, TrackedCoordinate,
     Transform,
 };
 
@@ -24,6 +24,8 @@ pub const PROJECTION_ACCURACY: f64 = 1e-10;
 /// [`State::assemble`], then [`State::realize`]; the getters report the last realized posture.
 pub struct State {
     pub(crate) model: Arc<Model>,
+    /// This state's own Simbody system (same description as the model's).
+    pub(crate) system: System,
     pub(crate) sim: SimState,
     pub(crate) scratch: SimState,
     /// System-layout q and u (Euler-mode padding included).
@@ -55,7 +57,8 @@ impl State {
     /// A state at the model's defaults: q = default_value, u = default_speed_value (not
     /// assembled; call [`State::assemble`] for OpenSim's `initSystem` posture).
     pub fn new(model: Arc<Model>) -> Result<State, StateError> {
-        let sys = &model.system;
+        let system = System::build(&model.description)?;
+        let sys = &system;
         let sim = sys.default_state()?;
         let scratch = sim.clone();
         let (nq, nu, nb) = (sys.nq(), sys.nu(), sys.num_bodies());
@@ -119,6 +122,7 @@ impl State {
             body_forces: vec![0.0; 6 * nb],
             generalized: vec![0.0; nu],
             assembly,
+            system,
             model,
         })
     }
@@ -240,7 +244,7 @@ impl State {
     pub fn assemble(&mut self) -> Result<(), StateError> {
         self.push()?;
         let model = Arc::clone(&self.model);
-        let sys = &model.system;
+        let sys = &self.system;
         let constrained = model
             .coordinates
             .iter()
@@ -267,8 +271,7 @@ impl State {
     /// enabled position constraints). Not allocation-free; for checks and tests.
     pub fn max_position_constraint_error(&mut self) -> Result<f64, StateError> {
         self.push()?;
-        let model = Arc::clone(&self.model);
-        model.system.realize(&mut self.sim, Stage::Position)?;
+        self.system.realize(&mut self.sim, Stage::Position)?;
         let mut err = vec![0.0; self.sim.n_q_err()];
         self.sim.q_err(&mut err)?;
         Ok(err.iter().fold(0.0, |m, e| m.max(e.abs())))
@@ -282,7 +285,7 @@ impl State {
         }
         self.push()?;
         let model = Arc::clone(&self.model);
-        let sys = &model.system;
+        let sys = &self.system;
         sys.realize(&mut self.sim, Stage::Velocity)?;
         sys.body_transforms(&self.sim, &mut self.transforms)?;
         sys.body_velocities(&self.sim, &mut self.velocities)?;
