@@ -21,11 +21,12 @@ fn finger() -> Model {
     Model::build(&osim).unwrap()
 }
 
-/// Assembled q, lengths, all moment arms and all transforms at a posture, as bit patterns.
-fn evaluate(st: &mut State, posture: &[f64]) -> Vec<u64> {
+/// Lengths, all moment arms and all transforms at a posture, as bit patterns.
+fn evaluate(st: &mut State, posture: &[f64], assemble: bool) -> Vec<u64> {
     st.set_all_q(posture).unwrap();
-    // Dependent coordinates follow their couplers (moment arms need a consistent posture).
-    st.assemble().unwrap();
+    if assemble {
+        st.assemble().unwrap();
+    }
     st.realize().unwrap();
     let m = st.model().clone();
     let mut ma = vec![0.0; m.paths().len() * m.coordinates().len()];
@@ -52,13 +53,25 @@ fn postures(m: &Model) -> Vec<Vec<f64>> {
         .collect()
 }
 
-#[test]
-fn threads_give_bit_identical_results() {
+fn run_threads(assemble: bool) {
     let model = Arc::new(finger());
     assert!(!model.paths().is_empty());
-    let ps = postures(&model);
+    // Assembled once, single-threaded (dependent coordinates follow their couplers; moment
+    // arms need a consistent posture).
     let mut st = State::new(model.clone()).unwrap();
-    let reference: Vec<Vec<u64>> = ps.iter().map(|p| evaluate(&mut st, p)).collect();
+    let raw = postures(&model);
+    let ps: Vec<Vec<f64>> = if assemble {
+        raw
+    } else {
+        raw.iter()
+            .map(|p| {
+                st.set_all_q(p).unwrap();
+                st.assemble().unwrap();
+                st.q().to_vec()
+            })
+            .collect()
+    };
+    let reference: Vec<Vec<u64>> = ps.iter().map(|p| evaluate(&mut st, p, assemble)).collect();
     let handles: Vec<_> = (0..4)
         .map(|t| {
             let model = model.clone();
@@ -70,7 +83,7 @@ fn threads_give_bit_identical_results() {
                 for round in 0..3 {
                     for k in 0..ps.len() {
                         let j = (k + 7 * t + 3 * round) % ps.len();
-                        out[j] = evaluate(&mut st, &ps[j]);
+                        out[j] = evaluate(&mut st, &ps[j], assemble);
                     }
                 }
                 out
@@ -85,4 +98,17 @@ fn threads_give_bit_identical_results() {
             "{differing} postures differ from the single-threaded results"
         );
     }
+}
+
+#[test]
+fn threads_give_bit_identical_kinematics_paths_and_moment_arms() {
+    run_threads(false);
+}
+
+/// Each thread also assembles every posture from unassembled q (the dependent coordinate off
+/// its coupler). `State::assemble` serializes the Simbody assemblies; without that lock this
+/// variant gave non-identical results in about one run in four.
+#[test]
+fn threads_with_assembly_give_bit_identical_results() {
+    run_threads(true);
 }

@@ -11,6 +11,12 @@ use crate::simbody::{
     Transform,
 };
 
+/// Serializes Simbody assemblies process-wide: concurrent `Assembler` runs on different
+/// systems and states gave non-reproducible results in `tests/model_build_threads.rs`
+/// (Simbody's optimizer back ends are translated Fortran/C with static locals), so only one
+/// assembly runs at a time. Assembly is not a hot call.
+static ASSEMBLY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Relative accuracy of OpenSim's `projectQ`/`projectU` calls (Model::assemble,
 /// MomentArmSolver): 1e-10.
 pub const PROJECTION_ACCURACY: f64 = 1e-10;
@@ -240,7 +246,8 @@ impl State {
     /// unlocked coordinate tracked at its current value with weight 1, locked coordinates held
     /// (`lockQ`, their lock constraint off in the assembler), clamped ones restricted to their
     /// range, enabled constraints hard, accuracy = `assembly_accuracy`; then speeds projected
-    /// onto the velocity constraints. q and u are updated.
+    /// onto the velocity constraints. q and u are updated. Assemblies of different states are
+    /// serialized process-wide (Simbody's optimizer is not reentrant).
     pub fn assemble(&mut self) -> Result<(), StateError> {
         self.push()?;
         let model = Arc::clone(&self.model);
@@ -257,7 +264,12 @@ impl State {
                 sys.project_u(&mut self.sim, PROJECTION_ACCURACY)?;
             }
         } else {
-            sys.assemble(&mut self.sim, &self.assembly)?;
+            {
+                // A poisoned lock only means another assembly panicked; the guard protects
+                // no data of ours.
+                let _guard = ASSEMBLY_LOCK.lock().unwrap_or_else(|e| e.into_inner());
+                sys.assemble(&mut self.sim, &self.assembly)?;
+            }
             sys.realize(&mut self.sim, Stage::Velocity)?;
             sys.project_u(&mut self.sim, PROJECTION_ACCURACY)?;
         }
