@@ -64,7 +64,7 @@ impl Model {
         };
         let mut gbodies = vec![graph_body(&osim.ground.name, f64::INFINITY)];
         for b in &osim.bodies {
-            if !(b.mass >= 0.0) {
+            if b.mass.is_nan() || b.mass < 0.0 {
                 return Err(BuildError::Body {
                     body: b.name.clone(),
                     message: format!("mass {} must be ≥ 0", b.mass),

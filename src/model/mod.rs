@@ -2,26 +2,30 @@
 //! the muscle paths, and the per-use [`State`] that poses it and computes kinematics, path
 //! lengths, lengthening speeds and moment arms as OpenSim 4.6 does.
 //!
-//! ```no_run
+//! ```
 //! use std::sync::Arc;
 //! use handsim::model::{Model, State};
 //!
+//! let file = concat!(env!("CARGO_MANIFEST_DIR"), "/models/finger/finger.osim");
 //! let osim = handsim::osim::read(
-//!     std::path::Path::new("models/finger/finger.osim"),
+//!     std::path::Path::new(file),
 //!     &handsim::osim::ReadOptions::default(),
 //! )?
 //! .model;
 //! let model = Arc::new(Model::build(&osim)?);
 //! let mut st = State::new(model.clone())?;
-//! let mcp = model.coordinate_index("mcp_flexion").expect("coordinate");
-//! st.set_q(mcp, 0.5);
-//! st.assemble()?; // OpenSim's Model::assemble (dependent coordinates follow the couplers)
+//! let pip = model.coordinate_index("pip_flexion").expect("coordinate");
+//! st.set_q(pip, 0.5);
+//! st.assemble()?; // OpenSim's Model::assemble: dip_flexion follows its coupler
 //! st.realize()?; // poses, velocities and every path at this q, u
 //! let fdp = model.path_index("FDP").expect("muscle");
-//! println!("length {} m, moment arm {} m", st.path_length(fdp), st.moment_arm(fdp, mcp)?);
+//! let length = st.path_length(fdp); // m
+//! let arm = st.moment_arm(fdp, pip)?; // m, OpenSim's computeMomentArm
+//! assert!(length > 0.0 && arm.is_finite());
 //! // All paths × all coordinates, reusing one coupling vector per coordinate:
 //! let mut ma = vec![0.0; model.paths().len() * model.coordinates().len()];
 //! st.moment_arms(&mut ma)?;
+//! assert_eq!(ma[fdp * model.coordinates().len() + pip], arm);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!

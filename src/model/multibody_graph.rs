@@ -227,14 +227,14 @@ pub(crate) fn build_graph(bodies: Vec<GraphBody>, joints: &[GraphJoint]) -> Resu
     let mut level = 1;
     loop {
         let mut any = false;
-        for j in 0..joints.len() {
+        for (j, joint) in joints.iter().enumerate() {
             if let Some(k) = g.joint_mob[j] {
                 if g.mobilizers[k].1 == level {
                     any = true;
                 }
                 continue;
             }
-            let GraphJoint { parent, child, .. } = joints[j];
+            let (parent, child) = (joint.parent, joint.child);
             let (pin, cin) = (g.in_tree(parent), g.in_tree(child));
             if pin == cin {
                 continue;
@@ -246,7 +246,7 @@ pub(crate) fn build_graph(bodies: Vec<GraphBody>, joints: &[GraphJoint]) -> Resu
             let k = g.add(j);
             any = true;
             let out = g.mobilizers[k].0.outboard;
-            if joints[j].mobilities == 0 || g.bodies[out].mass > 0.0 {
+            if joint.mobilities == 0 || g.bodies[out].mass > 0.0 {
                 continue;
             }
             g.extend_massless()?;

@@ -15,7 +15,7 @@ use crate::simbody::{
 /// systems and states gave non-reproducible results in `tests/model_build_threads.rs`
 /// (Simbody's optimizer back ends are translated Fortran/C with static locals), so only one
 /// assembly runs at a time. Assembly is not a hot call.
-static ASSEMBLY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+pub(crate) static ASSEMBLY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// Relative accuracy of OpenSim's `projectQ`/`projectU` calls (Model::assemble,
 /// MomentArmSolver): 1e-10.
@@ -173,9 +173,8 @@ impl State {
                 q.len()
             )));
         }
-        for i in 0..n {
-            let qi = self.model.coordinates[i].q_index;
-            self.q[qi] = q[i];
+        for (i, c) in self.model.coordinates.iter().enumerate() {
+            self.q[c.q_index] = q[i];
             self.cq[i] = q[i];
         }
         self.invalidate();
@@ -191,9 +190,8 @@ impl State {
                 u.len()
             )));
         }
-        for i in 0..n {
-            let ui = self.model.coordinates[i].u_index;
-            self.u[ui] = u[i];
+        for (i, c) in self.model.coordinates.iter().enumerate() {
+            self.u[c.u_index] = u[i];
             self.cu[i] = u[i];
         }
         self.invalidate();
@@ -201,11 +199,13 @@ impl State {
     }
 
     /// Coordinate values in coordinate order.
+    #[allow(clippy::misnamed_getters)] // coordinate layout, not the padded system layout
     pub fn q(&self) -> &[f64] {
         &self.cq
     }
 
     /// Coordinate speeds in coordinate order.
+    #[allow(clippy::misnamed_getters)] // coordinate layout, not the padded system layout
     pub fn u(&self) -> &[f64] {
         &self.cu
     }

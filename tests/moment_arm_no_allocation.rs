@@ -1,0 +1,96 @@
+//! After warm-up, `State::{set_all_q, set_all_u, realize, lengthening_speed, moment_arm,
+//! moment_arms}` make no Rust heap allocation (counted by a global allocator; Simbody's own C++
+//! allocations are outside Rust's allocator and not counted). Uses the finger model, and ARMS
+//! when ../shared/models is present (43 muscles, 4 wrap surface types).
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+
+use handsim::model::{Model, State};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn check(file: &std::path::Path) {
+    let osim = handsim::osim::read(file, &handsim::osim::ReadOptions::default())
+        .unwrap()
+        .model;
+    let model = Arc::new(Model::build(&osim).unwrap());
+    let mut st = State::new(model.clone()).unwrap();
+    let (np, nc) = (model.paths().len(), model.coordinates().len());
+    // Assembled postures (moment arms need the couplers satisfied), made before counting.
+    let postures: Vec<Vec<f64>> = (0..6)
+        .map(|k| {
+            let q: Vec<f64> = model
+                .coordinates()
+                .iter()
+                .map(|c| {
+                    let (lo, hi) = (c.range[0].max(-1.5), c.range[1].min(1.5));
+                    lo + (hi - lo) * ((k as f64 + 0.5) / 6.0)
+                })
+                .collect();
+            st.set_all_q(&q).unwrap();
+            st.assemble().unwrap();
+            st.q().to_vec()
+        })
+        .collect();
+    let u = vec![0.3; nc];
+    let mut ma = vec![0.0; np * nc];
+    let mut run = |st: &mut State| {
+        for q in &postures {
+            st.set_all_q(q).unwrap();
+            st.set_all_u(&u).unwrap();
+            st.realize().unwrap();
+            for p in 0..np {
+                std::hint::black_box(st.lengthening_speed(p).unwrap());
+            }
+            st.moment_arms(&mut ma).unwrap();
+            std::hint::black_box(st.moment_arm(np - 1, nc - 1).unwrap());
+        }
+    };
+    run(&mut st); // warm-up: every path workspace reaches its largest size
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    run(&mut st);
+    let n = ALLOCATIONS.load(Ordering::Relaxed) - before;
+    eprintln!(
+        "{}: {n} Rust allocations in {} postures after warm-up",
+        file.display(),
+        postures.len()
+    );
+    assert_eq!(n, 0, "hot calls allocated {n} times");
+}
+
+#[test]
+fn hot_calls_do_not_allocate_after_warm_up() {
+    check(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/models/finger/finger.osim"
+    )));
+    let shared = std::env::var_os("HANDSIM_SHARED_MODELS")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/models").into());
+    let arms = shared.join("arms/Hand_Wrist_Model_for_development.osim");
+    if arms.exists() {
+        check(&arms);
+    } else {
+        eprintln!("SKIPPED (ARMS part): {} not found", arms.display());
+    }
+}
