@@ -161,6 +161,7 @@ fn kinematics(key: &str, file: &str) {
     let mut w_ma = vec![Worst::default(); nm];
     let mut failures: Vec<String> = vec![];
     let mut excluded_implausible = 0usize;
+    let mut w_implausible = Worst::default();
     let mut switch_mismatch = 0usize;
     let mut ma = vec![0.0; m.paths().len() * nc];
     let mut n_ma = 0usize;
@@ -200,7 +201,12 @@ fn kinematics(key: &str, file: &str) {
         }
         for (k, &p) in case.muscles.iter().enumerate() {
             if implausible.contains(&k) {
+                // Not asserted; reported: how close we are to OpenSim's garbage anyway.
                 excluded_implausible += 1;
+                let lr = posture["length"][k].as_f64().unwrap();
+                w_implausible.add((st.path_length(p) - lr).abs(), || {
+                    format!("posture {pi}, {}: OpenSim L = {lr}", case.muscle_names[k])
+                });
                 continue;
             }
             let name = &case.muscle_names[k];
@@ -293,6 +299,13 @@ fn kinematics(key: &str, file: &str) {
         max(&w_ma),
         failures.len()
     );
+    if excluded_implausible > 0 {
+        eprintln!(
+            "  (not asserted) worst length error over the {excluded_implausible} flagged pairs: \
+             {:.2e} m [{}]",
+            w_implausible.err, w_implausible.at
+        );
+    }
     for f in failures.iter().take(40) {
         eprintln!("FAIL {f}");
     }
