@@ -2,31 +2,39 @@
 //! (`tests/reference/analyze`, made by `tools/oracle/muscle_analysis.py`): every column of the
 //! Length file, of the 23 MomentArm files and of the BodyKinematics positions file.
 //!
-//! Tolerances, and why they are not 1e-7 m: OpenSim assembles each frame with Simbody's
-//! Assembler, whose optimiser stops at `assembly_accuracy` = 1e-9 on its cost, not on the
-//! coordinates: at t = 0.7375 one OpenSim `assemble` leaves `4cmc_flexion` 7.2e-6 rad and
-//! `flexion` 1.2e-8 rad away from their targets (measured with the OpenSim API). AnalyzeTool
-//! also `track`s each frame from the previous frame's solution (twice over the motion), so its
-//! q carries that history; handsim assembles each frame afresh. The oracle measured the same
-//! spread inside OpenSim: its own API posing vs its AnalyzeTool output differs by up to
-//! 2.11e-7 m in length (`arms_sweep_info.json`, `cross_check`). Hence:
-//! * lengths: 5e-7 m (measured worst 2.11e-7 m, at the first/last frame, as OpenSim's own);
-//! * moment arms: 1e-5 m absolute or 0.1 % relative (the issue's tolerance; measured worst
-//!   1.24e-6 m, `deviation`/ECU);
-//! * body mass-centre positions: 2e-6 m (measured 8.1e-7 m); orientations 1e-2° (measured
-//!   2.6e-3° on `fifthmc`, whose CMC5 coupler amplifies the 7e-6 rad of `4cmc_flexion`).
-//! Everything that does not go through the assembler is exact: the header and label lines are
-//! byte-identical to OpenSim's and so is the time column.
+//! How close, and why the first frame is apart. OpenSim sweeps the motion twice and assembles
+//! every frame with one persistent Simbody Assembler that `track`s from the previous frame's
+//! solution (a Python replay of that sequence through OpenSim's API matches AnalyzeTool's
+//! lengths to 7e-18 m); handsim reproduces the sweeps (`AssemblyMode::OpenSimTracking`). The
+//! optimiser stops at `assembly_accuracy` = 1e-9 on its cost, so where it starts far from the
+//! answer its result keeps digits of its path: at the first frame of the first sweep (a jump
+//! from the default posture) handsim's assembler (Debian Simbody 3.7, handsim's couplers) ends
+//! elsewhere than OpenSim's (Simbody 3.9), and the second sweep's first frame inherits that.
+//! From nearby starts both converge to the same digits. Hence two tiers:
+//!
+//! * first frame: lengths 5e-7 m (measured 2.1e-7 m; OpenSim's own API posing vs its
+//!   AnalyzeTool differs by the same 2.11e-7 m, `arms_sweep_info.json`, `cross_check`),
+//!   moment arms 1e-5 m or 0.1 % (the issue's tolerance; measured 5.5e-7 m), mass-centre
+//!   positions 2e-6 m (8.1e-7 m), angles 1e-2° (2.1e-3°);
+//! * every other frame: 1e-10 m on lengths, moment arms and positions, 1e-7° on angles
+//!   (measured ≤ 9.7e-14 m, ≤ 6e-13 m, ≤ 8.4e-15 m, ≤ 2.5e-11°: rounding, with margin for
+//!   harmless changes in evaluation order).
+//!
+//! What does not go through the assembler is exact: the header and label lines are
+//! byte-identical to OpenSim's, and so is the time column.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use handsim::analyses::{
-    analyze, AnalyzeOptions, CoordinateMotion, MotionOptions, Selection, StorageFile,
+    analyze, AnalyzeOptions, AssemblyMode, CoordinateMotion, MotionOptions, Selection, StorageFile,
 };
 
 fn reference_dir() -> PathBuf {
-    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/analyze"))
+    PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/reference/analyze"
+    ))
 }
 
 fn arms_model() -> Option<PathBuf> {
@@ -65,7 +73,11 @@ fn parse(text: &str) -> Sto {
     }
     Sto {
         header: format!("{}{labels_line}\n", &text[..end]),
-        labels: labels_line.split('\t').skip(1).map(str::to_string).collect(),
+        labels: labels_line
+            .split('\t')
+            .skip(1)
+            .map(str::to_string)
+            .collect(),
         times_text,
         rows,
     }
@@ -76,7 +88,7 @@ fn compare(
     name: &str,
     ours: &StorageFile,
     reference: &Path,
-    tolerance: &dyn Fn(&str, f64, f64) -> bool,
+    tolerance: &dyn Fn(&str, usize, f64, f64) -> bool,
     only: &dyn Fn(&str) -> bool,
 ) -> (f64, String, usize) {
     let theirs = parse(&std::fs::read_to_string(reference).expect("reference file"));
@@ -84,6 +96,7 @@ fn compare(
     assert_eq!(mine.header, theirs.header, "{name}: header differs");
     assert_eq!(mine.times_text, theirs.times_text, "{name}: times differ");
     let mut worst = (0.0, String::new(), 0);
+    let mut worst_first = 0.0f64;
     let mut failures = Vec::new();
     for (j, label) in theirs.labels.iter().enumerate() {
         if !only(label) {
@@ -92,8 +105,12 @@ fn compare(
         let mut col_worst = (0.0f64, 0usize);
         for (k, (a, b)) in mine.rows.iter().zip(&theirs.rows).enumerate() {
             let d = (a[j] - b[j]).abs();
-            if !tolerance(label, a[j], b[j]) {
+            if !tolerance(label, k, a[j], b[j]) {
                 failures.push(format!("{label} row {k}: {} vs OpenSim {}", a[j], b[j]));
+            }
+            if k == 0 {
+                worst_first = worst_first.max(d);
+                continue;
             }
             if d > col_worst.0 {
                 col_worst = (d, k);
@@ -104,7 +121,8 @@ fn compare(
         }
     }
     println!(
-        "{name}: worst |handsim − OpenSim| = {:.3e} ({} at t = {})",
+        "{name}: worst |handsim − OpenSim| first frame {worst_first:.3e}, other frames {:.3e} \
+         ({} at t = {})",
         worst.0,
         worst.1,
         theirs.times_text[worst.2].trim()
@@ -155,14 +173,26 @@ fn analyze_matches_opensim_analyze_tool_on_the_arms_sweep() {
     let files = results.files();
     assert_eq!(files.len(), 2 + coords.len());
 
-    let length_tol = |_: &str, a: f64, b: f64| (a - b).abs() <= 5e-7;
-    let ma_tol = |_: &str, a: f64, b: f64| (a - b).abs() <= 1e-5 || (a - b).abs() <= 1e-3 * b.abs();
-    let bk_tol = |label: &str, a: f64, b: f64| {
-        if label.ends_with("_Ox") || label.ends_with("_Oy") || label.ends_with("_Oz") {
-            (a - b).abs() <= 1e-2
+    // first frame: the assembler's far first step (see the module doc); other frames: tight
+    let length_tol =
+        |_: &str, k: usize, a: f64, b: f64| (a - b).abs() <= if k == 0 { 5e-7 } else { 1e-10 };
+    let ma_tol = |_: &str, k: usize, a: f64, b: f64| {
+        let d = (a - b).abs();
+        if k == 0 {
+            d <= 1e-5 || d <= 1e-3 * b.abs()
         } else {
-            (a - b).abs() <= 2e-6
+            d <= 1e-10
         }
+    };
+    let bk_tol = |label: &str, k: usize, a: f64, b: f64| {
+        let angle = label.ends_with("_Ox") || label.ends_with("_Oy") || label.ends_with("_Oz");
+        let tol = match (angle, k == 0) {
+            (true, true) => 1e-2,
+            (true, false) => 1e-7,
+            (false, true) => 2e-6,
+            (false, false) => 1e-10,
+        };
+        (a - b).abs() <= tol
     };
     let mut worst_ma: (f64, String) = (0.0, String::new());
     for (file, table) in &files {
@@ -183,7 +213,10 @@ fn analyze_matches_opensim_analyze_tool_on_the_arms_sweep() {
             compare(file, table, &reference, &bk_tol, &angle);
         }
     }
-    println!("worst moment-arm difference over all files: {:.3e} m ({})", worst_ma.0, worst_ma.1);
+    println!(
+        "worst moment-arm difference over all files: {:.3e} m ({})",
+        worst_ma.0, worst_ma.1
+    );
 }
 
 #[test]
@@ -209,6 +242,7 @@ fn thread_count_does_not_change_results() {
     let run = |threads| {
         let options = AnalyzeOptions {
             moment_arm_coordinates: Selection::Names(vec!["flexion".into()]),
+            assembly: AssemblyMode::PerFrame,
             threads,
             ..AnalyzeOptions::default()
         };

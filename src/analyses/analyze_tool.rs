@@ -6,16 +6,19 @@
 //! 1. q ← the motion's q(t_k), u ← the spline speeds u(t_k) (every coordinate, dependent ones
 //!    at 0 when the file has no column for them), time ← t_k;
 //! 2. `Model::assemble` (couplers, locks, loops; independent coordinates tracked at their
-//!    values) — OpenSim assembles each frame twice (once while forming the states, once in
-//!    the analysis loop, starting from the first result); [`AnalyzeOptions::assembly_passes`];
+//!    values). OpenSim runs over the motion twice (once while forming the states, once in the
+//!    analysis loop, the second pass targeting the first pass's q), and each assembly starts
+//!    from the previous frame's solution ([`AssemblyMode::OpenSimTracking`], see
+//!    [`super::opensim_tracking`]); [`AssemblyMode::PerFrame`] assembles each frame afresh
+//!    from its own q instead (frames independent, parallel);
 //! 3. realize; record: Length = path length of each selected muscle; MomentArm_c = moment arm
 //!    of each selected muscle about coordinate c; Positions = body mass centres and
 //!    body-fixed XYZ angles (see [`super::body_kinematics`]); optionally the path lengthening
 //!    speeds (a handsim extra, see [`AnalyzeOptions::lengthening_speeds`]).
 //!
-//! Frames are independent (each assembly starts from the frame's own q), so they are split
-//! over [`AnalyzeOptions::threads`] threads, one [`State`] each; the results do not depend on
-//! the thread count.
+//! In [`AssemblyMode::PerFrame`] frames are independent, so they are split over
+//! [`AnalyzeOptions::threads`] threads, one [`State`] each; the results do not depend on the
+//! thread count. OpenSim's tracking is sequential and uses one thread.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -26,7 +29,19 @@ use super::body_kinematics;
 use super::coordinate_motion::CoordinateMotion;
 use super::error::{AnalysisError, Result};
 use super::muscle_analysis::{self, Selection};
+use super::opensim_tracking::Tracker;
 use super::storage_file::StorageFile;
+
+/// How each frame's configuration is assembled.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum AssemblyMode {
+    /// As OpenSim's AnalyzeTool: `assembly_passes` sweeps over the motion, each assembly
+    /// starting from the previous solution (sequential).
+    #[default]
+    OpenSimTracking,
+    /// Each frame assembled `assembly_passes` times from its own q (frames in parallel).
+    PerFrame,
+}
 
 /// What to compute and how to name it.
 #[derive(Clone, Debug)]
@@ -48,7 +63,10 @@ pub struct AnalyzeOptions {
     /// file): dL/dt (m/s) of each selected muscle's path with the spline speeds u, projected
     /// onto the velocity constraints by the assembly.
     pub lengthening_speeds: bool,
-    /// How many times each frame is assembled (OpenSim: 2).
+    /// How frames are assembled (default: as OpenSim).
+    pub assembly: AssemblyMode,
+    /// Sweeps over the motion ([`AssemblyMode::OpenSimTracking`]) or assemblies per frame
+    /// ([`AssemblyMode::PerFrame`]); OpenSim: 2.
     pub assembly_passes: usize,
     /// Worker threads (0 or 1 = this thread only).
     pub threads: usize,
@@ -64,6 +82,7 @@ impl Default for AnalyzeOptions {
             body_kinematics: true,
             body_kinematics_in_degrees: true,
             lengthening_speeds: false,
+            assembly: AssemblyMode::OpenSimTracking,
             assembly_passes: 2,
             threads: 1,
         }
@@ -156,7 +175,10 @@ pub fn analyze(
 
     // evaluate frames, in contiguous chunks per thread
     let n = motion.num_frames();
-    let threads = options.threads.clamp(1, n.max(1));
+    let threads = match options.assembly {
+        AssemblyMode::OpenSimTracking => 1,
+        AssemblyMode::PerFrame => options.threads.clamp(1, n.max(1)),
+    };
     let chunk = n.div_ceil(threads);
     let rows: Vec<Result<Vec<FrameRow>>> = if threads == 1 {
         vec![plan.frames(model, motion, 0..n)]
@@ -264,7 +286,9 @@ impl<'a> Plan<'a> {
             .iter()
             .map(|&c| {
                 let n = &osim.coordinates[c].name;
-                model.coordinate_index(n).ok_or_else(|| missing("coordinate", n))
+                model
+                    .coordinate_index(n)
+                    .ok_or_else(|| missing("coordinate", n))
             })
             .collect::<Result<Vec<_>>>()?;
         let bodies = (0..osim.bodies.len())
@@ -299,19 +323,47 @@ impl<'a> Plan<'a> {
         let mut rotations = vec![[[0.0; 3]; 3]; self.bodies.len()];
         let mut origins = vec![[0.0; 3]; self.bodies.len()];
         let mut rows = Vec::with_capacity(range.len());
-        for k in range {
+        let fail_at = |k: usize, message: String| AnalysisError::Frame {
+            frame: k,
+            time: motion.times[k],
+            message,
+        };
+        // OpenSim's tracking: the first passes only produce targets for the last one
+        let tracking = self.options.assembly == AssemblyMode::OpenSimTracking;
+        let mut tracker = None;
+        let mut targets: Vec<Vec<f64>> = Vec::new();
+        if tracking {
+            let mut t = Tracker::init(&mut st)
+                .map_err(|e| fail_at(range.start, format!("initial assembly failed: {e}")))?;
+            targets = range.clone().map(|k| motion.q_frame(k).to_vec()).collect();
+            for _ in 1..self.options.assembly_passes.max(1) {
+                for (j, k) in range.clone().enumerate() {
+                    st.set_time(motion.times[k]);
+                    st.set_all_u(motion.u_frame(k))
+                        .map_err(|e| fail_at(k, e.to_string()))?;
+                    t.track(&mut st, &targets[j])
+                        .map_err(|e| fail_at(k, format!("assembly failed: {e}")))?;
+                    targets[j] = st.q().to_vec();
+                }
+            }
+            tracker = Some(t);
+        }
+        for (j, k) in range.clone().enumerate() {
             let time = motion.times[k];
-            let fail = |message: String| AnalysisError::Frame {
-                frame: k,
-                time,
-                message,
-            };
+            let fail = |message: String| fail_at(k, message);
             st.set_time(time);
-            st.set_all_q(motion.q_frame(k)).map_err(|e| fail(e.to_string()))?;
-            st.set_all_u(motion.u_frame(k)).map_err(|e| fail(e.to_string()))?;
-            for _ in 0..self.options.assembly_passes {
-                st.assemble()
+            st.set_all_u(motion.u_frame(k))
+                .map_err(|e| fail(e.to_string()))?;
+            if let Some(t) = tracker.as_mut() {
+                t.track(&mut st, &targets[j])
                     .map_err(|e| fail(format!("assembly failed: {e}")))?;
+            } else {
+                st.set_all_q(motion.q_frame(k))
+                    .map_err(|e| fail(e.to_string()))?;
+                for _ in 0..self.options.assembly_passes {
+                    st.assemble()
+                        .map_err(|e| fail(format!("assembly failed: {e}")))?;
+                }
             }
             st.realize().map_err(|e| fail(e.to_string()))?;
             let lengths = self.paths.iter().map(|&p| st.path_length(p)).collect();

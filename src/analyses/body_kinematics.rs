@@ -151,7 +151,10 @@ mod tests {
         for &(a, b, c) in &[(0.3, -0.7, 2.5), (-3.0, 1.2, -0.1), (0.0, 0.0, 0.0)] {
             let r = mul(&mul(&rx(a), &ry(b)), &rz(c));
             let t = body_fixed_xyz(&r);
-            assert!((t[0] - a).abs() < 1e-14 && (t[1] - b).abs() < 1e-14, "{t:?}");
+            assert!(
+                (t[0] - a).abs() < 1e-14 && (t[1] - b).abs() < 1e-14,
+                "{t:?}"
+            );
             assert!((t[2] - c).abs() < 1e-14, "{t:?}");
         }
         // gimbal lock: θ₂ = π/2, only θ₁ + θ₃ is defined

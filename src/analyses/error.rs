@@ -6,11 +6,11 @@ use std::path::PathBuf;
 #[derive(Debug, thiserror::Error)]
 pub enum AnalysisError {
     /// A motion/states file could not be read or parsed.
-    #[error("{path}: {message}")]
+    #[error("{message}")]
     File {
         /// The file.
         path: PathBuf,
-        /// What failed (the reader's located message).
+        /// What failed: the reader's message, which names the file (and line).
         message: String,
     },
     /// The motion does not fit the model (missing/ambiguous columns, too few frames, times).
@@ -62,12 +62,7 @@ pub type Result<T> = std::result::Result<T, AnalysisError>;
 /// Joins up to `max` names for an error message, then "... (N more)".
 pub(crate) fn name_list<'a>(names: impl Iterator<Item = &'a str>, max: usize) -> String {
     let all: Vec<&str> = names.collect();
-    let mut s = all
-        .iter()
-        .take(max)
-        .copied()
-        .collect::<Vec<_>>()
-        .join(", ");
+    let mut s = all.iter().take(max).copied().collect::<Vec<_>>().join(", ");
     if all.len() > max {
         s.push_str(&format!(", ... ({} more)", all.len() - max));
     }

@@ -25,9 +25,10 @@ pub mod coordinate_motion;
 mod error;
 pub mod lowpass;
 pub mod muscle_analysis;
+pub mod opensim_tracking;
 pub mod storage_file;
 
-pub use analyze_tool::{analyze, AnalyzeOptions, AnalyzeResults};
+pub use analyze_tool::{analyze, AnalyzeOptions, AnalyzeResults, AssemblyMode};
 pub use coordinate_motion::{CoordinateMotion, MissingColumns, MotionOptions, MotionReport};
 pub use error::{AnalysisError, Result};
 pub use muscle_analysis::Selection;

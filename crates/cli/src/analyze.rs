@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use handsim::analyses::{
-    analyze, AnalyzeOptions, CoordinateMotion, MissingColumns, MotionOptions, Selection,
+    analyze, AnalyzeOptions, AssemblyMode, CoordinateMotion, MissingColumns, MotionOptions,
+    Selection,
 };
 use handsim_osim::ReadOptions;
 
@@ -58,7 +59,11 @@ pub struct Args {
     /// Decimals in the output files (OpenSim's `output_precision`; its default is 8).
     #[arg(long, default_value_t = 8)]
     pub precision: usize,
-    /// Worker threads (frames are independent).
+    /// Frame assembly: `opensim` (AnalyzeTool's two tracking sweeps, each frame starting from
+    /// the previous solution; sequential) or `per-frame` (each frame from its own q; parallel).
+    #[arg(long, default_value = "opensim", value_parser = ["opensim", "per-frame"])]
+    pub assembly: String,
+    /// Worker threads for `--assembly per-frame`.
     #[arg(long, default_value_t = 1)]
     pub threads: usize,
     /// Load models with unsupported component types (skipped) instead of failing.
@@ -124,6 +129,11 @@ pub fn run(args: &Args) -> Result<(), String> {
         body_kinematics: !args.no_body_kinematics,
         body_kinematics_in_degrees: !args.body_kinematics_radians,
         lengthening_speeds: args.speeds_from_splines,
+        assembly: if args.assembly == "per-frame" {
+            AssemblyMode::PerFrame
+        } else {
+            AssemblyMode::OpenSimTracking
+        },
         threads: args.threads,
         ..AnalyzeOptions::default()
     };

@@ -62,8 +62,8 @@ pub fn run_paths(args: &PathsArgs) -> Result<(), String> {
     if args.repeat == 0 {
         return Err("--repeat must be at least 1".into());
     }
-    let report = handsim_osim::read(&args.model, &ReadOptions::default())
-        .map_err(|e| e.to_string())?;
+    let report =
+        handsim_osim::read(&args.model, &ReadOptions::default()).map_err(|e| e.to_string())?;
     let osim = report.model;
     let model = Arc::new(
         handsim::Model::build(&osim)
