@@ -1,5 +1,6 @@
 //! `handsim::Model` against OpenSim 4.6 on ARMS (300 postures) and MoBL (200 postures):
-//! body transforms, path lengths, lengthening speeds, current-path point counts and moment
+//! body transforms, path lengths, lengthening speeds, current-path point counts and active
+//! wraps, and moment
 //! arms (OpenSim's `computeMomentArm` method), plus assembly and a finite-difference check.
 //! Reference: tests/reference/kinematics/{arms,mobl}.json from tools/oracle/kinematics.py
 //! (q after OpenSim's assembly, u consistent with the couplers).
@@ -27,6 +28,15 @@ use std::sync::Arc;
 
 use handsim::model::{Model, State};
 use serde_json::Value;
+
+/// A summary line that is shown even when the test passes without `--nocapture` (written to
+/// the process's stderr directly, which the test harness does not capture).
+macro_rules! summary {
+    ($($arg:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
 
 const BODY_P_TOL: f64 = 1e-9;
 const BODY_R_TOL: f64 = 1e-9;
@@ -214,14 +224,26 @@ fn kinematics(key: &str, file: &str) {
             let info = &posture["path"][k];
             let npts = info[0].as_u64().unwrap() as usize;
             let cur = st.current_path(p);
-            let switch_diff = cur.len() != npts;
+            // Active PathWraps in order of first appearance (OpenSim's PathWrapPoints).
+            let mut active: Vec<usize> = Vec::new();
+            for c in cur {
+                if let handsim_path::PointOrigin::Wrap { path_wrap, .. } = c.origin {
+                    if !active.contains(&path_wrap) {
+                        active.push(path_wrap);
+                    }
+                }
+            }
+            let active_ref: Vec<usize> =
+                nums(&info[1]).iter().map(|&x| x as usize).collect();
+            let switch_diff = cur.len() != npts || active != active_ref;
             if switch_diff {
                 if kind == "wrap_switch" {
                     switch_mismatch += 1;
                     continue;
                 }
                 failures.push(format!(
-                    "posture {pi} ({kind}): {name}: {} current points, OpenSim {npts}",
+                    "posture {pi} ({kind}): {name}: {} current points with wraps {active:?}, \
+                     OpenSim {npts} with {active_ref:?}",
                     cur.len()
                 ));
             }
@@ -287,7 +309,7 @@ fn kinematics(key: &str, file: &str) {
         );
     }
     let max = |w: &[Worst]| w.iter().map(|x| x.err).fold(0.0, f64::max);
-    eprintln!(
+    summary!(
         "SUMMARY {key}: worst body origin {:.2e} m, rotation {:.2e}, length {:.2e} m, speed {:.2e} m/s, \
          moment arm {:.2e} ({n_ma} compared); excluded: {excluded_implausible} (muscle, posture) \
          pairs flagged implausible by the oracle, {switch_mismatch} at wrap-switch postures whose \
@@ -383,7 +405,7 @@ fn assembly(key: &str, file: &str) {
             }
         }
     }
-    eprintln!(
+    summary!(
         "SUMMARY {key} assembly: {} postures, {n_dep} dependent values: worst dependent error \
          {:.2e} ({}), worst independent {:.2e} ({}), worst constraint error {worst_constraint:.2e}",
         postures.len(),
@@ -580,7 +602,7 @@ fn finite_difference(key: &str, file: &str) {
             count[cat], by_cat[cat].err, by_cat[cat].at
         );
     }
-    eprintln!(
+    summary!(
         "SUMMARY {key} finite difference: {n} (muscle, coordinate, posture) without an active \
          wrap compared over {} unconstrained coordinates, worst {:.2e} m; not asserted (listed \
          above): {} single cylinder/torus, {} single sphere, {} single ellipsoid, {} multi-wrap \
