@@ -60,8 +60,11 @@ pub struct AnalyzeOptions {
     /// BodyKinematics angles in degrees (OpenSim's default `in_degrees = true`).
     pub body_kinematics_in_degrees: bool,
     /// Also write `<name>_MuscleAnalysis_LengtheningSpeed.sto` (handsim extra; not an OpenSim
-    /// file): dL/dt (m/s) of each selected muscle's path with the spline speeds u, projected
-    /// onto the velocity constraints by the assembly.
+    /// file): dL/dt (m/s) of each selected muscle's path with the spline speeds of the
+    /// independent coordinates and the dependent speeds that follow from them
+    /// (u = Σᵢ uᵢ·cᵢ over the coupling vectors). OpenSim's AnalyzeTool leaves the dependent
+    /// speeds at 0 (Model::assemble does not project u), so its velocities across coupled
+    /// joints are not consistent with its lengths; handsim's are.
     pub lengthening_speeds: bool,
     /// How frames are assembled (default: as OpenSim).
     pub assembly: AssemblyMode,
@@ -393,6 +396,25 @@ impl<'a> Plan<'a> {
             }
             let mut speeds = Vec::new();
             if self.options.lengthening_speeds {
+                // u on the constraint manifold from the spline speeds of the independent
+                // coordinates: u = Σᵢ uᵢ·cᵢ (cᵢ = coupling vector of coordinate i, exact for
+                // constraints linear in u). A least-squares projection of the raw u (dependent
+                // speeds 0) would also shrink the independent speeds.
+                let coords = model.coordinates();
+                let mut u = vec![0.0; coords.len()];
+                for (i, ci) in coords.iter().enumerate() {
+                    let ui = motion.u_frame(k)[i];
+                    if ci.dependent || ci.locked || ui == 0.0 {
+                        continue;
+                    }
+                    let c = st
+                        .coupling_vector(i)
+                        .map_err(|e| fail(format!("coupling vector: {e}")))?;
+                    for (j, cj) in coords.iter().enumerate() {
+                        u[j] += ui * c[cj.u_index];
+                    }
+                }
+                st.set_all_u(&u).map_err(|e| fail(e.to_string()))?;
                 for &p in &self.paths {
                     speeds.push(
                         st.lengthening_speed(p)
