@@ -233,8 +233,7 @@ fn kinematics(key: &str, file: &str) {
                     }
                 }
             }
-            let active_ref: Vec<usize> =
-                nums(&info[1]).iter().map(|&x| x as usize).collect();
+            let active_ref: Vec<usize> = nums(&info[1]).iter().map(|&x| x as usize).collect();
             let switch_diff = cur.len() != npts || active != active_ref;
             if switch_diff {
                 if kind == "wrap_switch" {
@@ -348,67 +347,79 @@ fn mobl_kinematics_paths_and_moment_arms_match_opensim() {
     kinematics("mobl", "mobl/MOBL_ARMS_41.osim");
 }
 
-/// Assembly as OpenSim's `Model::assemble`: from the recorded independent coordinates and
-/// the dependent values the previous posture left (where OpenSim's oracle started), our
-/// assembly must satisfy the constraints and land where OpenSim's did.
+/// Assembly as OpenSim's `Model::assemble`. Two checks per posture k ≥ 1 (OpenSim's oracle
+/// assembled the postures in order, each from the state the previous one left):
 ///
-/// Tolerances: constraint error 1e-9 (rad or m; Simbody's assembler enforces the hard
-/// constraints to the assembly accuracy). Against OpenSim's q: 3.2e-5 for tracked
-/// (independent) and 5e-5 for dependent coordinates — the assembler stops once the weighted
-/// goal Σ(q − q_target)² is below `assembly_accuracy` = 1e-9, so any tracked coordinate may end
-/// up to √1e-9 ≈ 3.2e-5 from its target, and where inside that ball depends on the starting
-/// point and the solver path: OpenSim's `Model::assemble` calls `AssemblySolver::track`,
-/// which continues from the assembler's internal state of the previous call, while handsim
-/// runs a fresh `Assembler::assemble` from the state's q. Dependent coordinates follow the
-/// independent ones through couplers with |slope| ≲ 1.5. (The brief asked for ~1e-8; that needs
-/// the tracking continuation reproduced — see the printed worst values.)
+/// 1. `State::assemble_from` — OpenSim's frame-to-frame semantics (its assembler starts from
+///    its previous solution, goals at the new values): start = OpenSim's q of posture k − 1,
+///    targets = the recorded q of posture k;
+/// 2. `State::assemble` — a fresh assembly from the recorded independent q with the dependent
+///    q where the previous posture left them (off their couplers).
+///
+/// Both must reproduce OpenSim's assembled q (dependent and independent) within 1e-8 rad or m
+/// and satisfy the constraints to 1e-9. (The recorded independent values are OpenSim's
+/// results, ≤ 3e-8 from its targets, and serve as our targets; the dependent values are then
+/// fixed by the couplers. What is tested is that our assembler converges as far as OpenSim
+/// 4.6's: at the nominal accuracy Simbody 3.7 stopped up to 1.6e-5 away, hence
+/// `handsim::model::ASSEMBLER_ACCURACY_FACTOR`.)
 fn assembly(key: &str, file: &str) {
-    const IND_TOL: f64 = 3.2e-5;
-    const DEP_TOL: f64 = 5e-5;
+    const TRACK_TOL: f64 = 1e-8;
+    const IND_TOL: f64 = 1e-8;
+    const DEP_TOL: f64 = 1e-8;
     const CONSTRAINT_TOL: f64 = 1e-9;
     let Some(case) = load(key, file) else { return };
-    let mut worst_constraint = 0.0f64;
     let m = &case.model;
+    let n = m.coordinates().len();
     let mut st = State::new(m.clone()).unwrap();
-    let mut worst_dep = Worst::default();
-    let mut worst_ind = Worst::default();
+    let (mut worst_dep, mut worst_ind, mut worst_track) =
+        (Worst::default(), Worst::default(), Worst::default());
+    let mut worst_constraint = 0.0f64;
     let postures = case.doc["postures"].as_array().unwrap();
+    let ours = |p: &Value| -> Vec<f64> {
+        let q = nums(&p["q"]);
+        let mut out = vec![0.0; n];
+        for (k, &c) in case.coords.iter().enumerate() {
+            out[c] = q[k];
+        }
+        out
+    };
     let mut n_dep = 0;
-    let mut prev_dep: Option<Vec<f64>> = None;
-    for (pi, posture) in postures.iter().enumerate() {
-        set_posture(&case, &mut st, posture);
-        // Start where OpenSim's oracle started: this posture's independent values, the
-        // dependent values the previous posture left in the state.
-        let this_q = st.q().to_vec();
-        for c in 0..m.coordinates().len() {
+    for pi in 1..postures.len() {
+        let (prev, this) = (ours(&postures[pi - 1]), ours(&postures[pi]));
+        // 1. OpenSim's continuation.
+        st.assemble_from(&prev, &this).unwrap();
+        for c in 0..n {
+            let e = (st.q()[c] - this[c]).abs();
+            worst_track.add(e, || format!("posture {pi}, {}", m.coordinates()[c].name));
+        }
+        // 2. Fresh assembly.
+        let mut start = this.clone();
+        for c in 0..n {
             if m.coordinates()[c].dependent {
-                let v = prev_dep
-                    .as_ref()
-                    .map_or(m.coordinates()[c].default_value, |q| q[c]);
-                st.set_q(c, v);
+                start[c] = prev[c];
             }
         }
-        prev_dep = Some(this_q);
-        if pi == 0 {
-            continue;
-        }
+        st.set_all_q(&start).unwrap();
         st.assemble().unwrap();
         worst_constraint = worst_constraint.max(st.max_position_constraint_error().unwrap());
-        let q = nums(&posture["q"]);
-        for (k, &c) in case.coords.iter().enumerate() {
-            let e = (st.q()[c] - q[k]).abs();
+        for c in 0..n {
+            let e = (st.q()[c] - this[c]).abs();
             if m.coordinates()[c].dependent {
                 n_dep += 1;
-                worst_dep.add(e, || format!("posture {pi}, {}", case.coord_names[k]));
+                worst_dep.add(e, || format!("posture {pi}, {}", m.coordinates()[c].name));
             } else {
-                worst_ind.add(e, || format!("posture {pi}, {}", case.coord_names[k]));
+                worst_ind.add(e, || format!("posture {pi}, {}", m.coordinates()[c].name));
             }
         }
     }
     summary!(
-        "SUMMARY {key} assembly: {} postures, {n_dep} dependent values: worst dependent error \
-         {:.2e} ({}), worst independent {:.2e} ({}), worst constraint error {worst_constraint:.2e}",
-        postures.len(),
+        "SUMMARY {key} assembly: {} postures; assemble_from (OpenSim continuation): worst q \
+         error {:.2e} ({}); fresh assemble: {n_dep} dependent values, worst dependent error \
+         {:.2e} ({}), worst independent {:.2e} ({}), worst constraint error \
+         {worst_constraint:.2e}",
+        postures.len() - 1,
+        worst_track.err,
+        worst_track.at,
         worst_dep.err,
         worst_dep.at,
         worst_ind.err,
@@ -428,6 +439,11 @@ fn assembly(key: &str, file: &str) {
         worst_ind.err <= IND_TOL,
         "independent q differ by {:.3e}",
         worst_ind.err
+    );
+    assert!(
+        worst_track.err <= TRACK_TOL,
+        "assemble_from: q differ by {:.3e}",
+        worst_track.err
     );
 }
 

@@ -17,6 +17,16 @@ use crate::simbody::{
 /// assembly runs at a time. Assembly is not a hot call.
 pub(crate) static ASSEMBLY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
+/// handsim's Simbody assembler accuracy = OpenSim's `assembly_accuracy` × this factor.
+///
+/// The Simbody this crate links (3.7, Debian) stops its Assembler much earlier than the Simbody
+/// inside OpenSim 4.6 (3.9) at the same accuracy setting: at 1e-9 it left tracked coordinates up
+/// to 6e-6 rad from their targets on ARMS and MoBL, where OpenSim 4.6 leaves them within 3e-8
+/// (tools/oracle/README.md). Measured against OpenSim's assembled postures
+/// (`tests/kinematics_opensim.rs`): factor 1 → 1.6e-5 rad, 1e-2 → 2.6e-7, 1e-4 → 2.6e-9,
+/// 1e-6 → 2.6e-11. 1e-4 reproduces OpenSim 4.6's assembled q to about 3e-9.
+pub const ASSEMBLER_ACCURACY_FACTOR: f64 = 1e-4;
+
 /// Relative accuracy of OpenSim's `projectQ`/`projectU` calls (Model::assemble,
 /// MomentArmSolver): 1e-10.
 pub const PROJECTION_ACCURACY: f64 = 1e-10;
@@ -81,7 +91,7 @@ impl State {
             cu[i] = c.default_speed;
         }
         let mut assembly = AssemblySpec {
-            accuracy: model.assembly_accuracy,
+            accuracy: model.assembly_accuracy * ASSEMBLER_ACCURACY_FACTOR,
             ..AssemblySpec::default()
         };
         for c in &model.coordinates {
@@ -245,10 +255,59 @@ impl State {
     /// free to satisfy constraints. Otherwise Simbody's Assembler: every non-dependent,
     /// unlocked coordinate tracked at its current value with weight 1, locked coordinates held
     /// (`lockQ`, their lock constraint off in the assembler), clamped ones restricted to their
-    /// range, enabled constraints hard, accuracy = `assembly_accuracy`; then speeds projected
+    /// range, enabled constraints hard, accuracy = `assembly_accuracy` ×
+    /// [`ASSEMBLER_ACCURACY_FACTOR`] (so that Simbody 3.7 converges as far as OpenSim 4.6's
+    /// Simbody does); then speeds projected
     /// onto the velocity constraints. q and u are updated. Assemblies of different states are
     /// serialized process-wide (Simbody's optimizer is not reentrant).
     pub fn assemble(&mut self) -> Result<(), StateError> {
+        let spec = std::mem::take(&mut self.assembly);
+        let r = self.run_assembly(&spec);
+        self.assembly = spec;
+        r
+    }
+
+    /// OpenSim's frame-to-frame `Model::assemble` (what AnalyzeTool and every `assemble` after
+    /// `initSystem` do, via `AssemblySolver::track`): OpenSim's assembler keeps its own
+    /// configuration between calls and starts each optimisation from its previous solution,
+    /// with the goals moved to the coordinate values of the state passed in. Here: the
+    /// optimisation starts at `start` (coordinate order; pass the previous solution, e.g. the
+    /// `q()` after the previous assembly) and tracks `targets` (coordinate order; entries of
+    /// dependent and locked coordinates are not goals, locked ones are taken from `targets`).
+    /// Without a ConstraintSet this is [`State::assemble`] at `targets`. The assembler stops at
+    /// a finite accuracy, so the result depends slightly on `start` (≈1e-9 rad on ARMS/MoBL
+    /// with [`ASSEMBLER_ACCURACY_FACTOR`]; up to 1e-5 rad at OpenSim's nominal setting).
+    pub fn assemble_from(&mut self, start: &[f64], targets: &[f64]) -> Result<(), StateError> {
+        let n = self.model.coordinates.len();
+        if start.len() != n || targets.len() != n {
+            return Err(StateError::Index(format!(
+                "assemble_from: {} start and {} target values for {n} coordinates",
+                start.len(),
+                targets.len()
+            )));
+        }
+        if !self.model.has_constraint_set {
+            self.set_all_q(targets)?;
+            return self.assemble();
+        }
+        let model = Arc::clone(&self.model);
+        let mut spec = self.assembly.clone();
+        let mut goal = spec.tracked.iter_mut();
+        let mut begin = start.to_vec();
+        for (i, c) in model.coordinates.iter().enumerate() {
+            if c.locked {
+                begin[i] = targets[i];
+            } else if !c.dependent {
+                if let Some(g) = goal.next() {
+                    g.value = Some(targets[i]);
+                }
+            }
+        }
+        self.set_all_q(&begin)?;
+        self.run_assembly(&spec)
+    }
+
+    fn run_assembly(&mut self, spec: &AssemblySpec) -> Result<(), StateError> {
         self.push()?;
         let model = Arc::clone(&self.model);
         let sys = &self.system;
@@ -268,7 +327,7 @@ impl State {
                 // A poisoned lock only means another assembly panicked; the guard protects
                 // no data of ours.
                 let _guard = ASSEMBLY_LOCK.lock().unwrap_or_else(|e| e.into_inner());
-                sys.assemble(&mut self.sim, &self.assembly)?;
+                sys.assemble(&mut self.sim, spec)?;
             }
             sys.realize(&mut self.sim, Stage::Velocity)?;
             sys.project_u(&mut self.sim, PROJECTION_ACCURACY)?;
