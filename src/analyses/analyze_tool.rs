@@ -338,17 +338,37 @@ impl<'a> Plan<'a> {
         if tracking {
             let mut t = Tracker::init(&mut st)
                 .map_err(|e| fail_at(range.start, format!("initial assembly failed: {e}")))?;
-            targets = range.clone().map(|k| motion.q_frame(k).to_vec()).collect();
+            // first sweeps: every frame of the file (padding included), as formCompleteStorages
+            let ns = motion.num_sweep_frames();
+            let mut sweep: Vec<Vec<f64>> =
+                (0..ns).map(|k| motion.sweep_q_frame(k).to_vec()).collect();
             for _ in 1..self.options.assembly_passes.max(1) {
-                for (j, k) in range.clone().enumerate() {
-                    st.set_time(motion.times[k]);
-                    st.set_all_u(motion.u_frame(k))
-                        .map_err(|e| fail_at(k, e.to_string()))?;
-                    t.track(&mut st, &targets[j])
-                        .map_err(|e| fail_at(k, format!("assembly failed: {e}")))?;
-                    targets[j] = st.q().to_vec();
+                for (k, target) in sweep.iter_mut().enumerate() {
+                    st.set_time(motion.sweep_times[k]);
+                    st.set_all_u(motion.sweep_u_frame(k))
+                        .map_err(|e| fail_at(range.start, e.to_string()))?;
+                    let analysed = (motion.sweep_offset..motion.sweep_offset + motion.num_frames())
+                        .contains(&k);
+                    match t.track(&mut st, target) {
+                        Ok(()) => *target = st.q().to_vec(),
+                        // outside the analysed range (e.g. low-pass padding beyond a coupler's
+                        // range) OpenSim goes on with a relaxed assembly; handsim keeps the
+                        // targets there and goes on too
+                        Err(_) if !analysed => t.reset(target),
+                        Err(e) => {
+                            return Err(AnalysisError::Frame {
+                                frame: k - motion.sweep_offset,
+                                time: motion.sweep_times[k],
+                                message: format!("assembly failed: {e}"),
+                            })
+                        }
+                    }
                 }
             }
+            targets = range
+                .clone()
+                .map(|k| sweep[motion.sweep_offset + k].clone())
+                .collect();
             tracker = Some(t);
         }
         for (j, k) in range.clone().enumerate() {

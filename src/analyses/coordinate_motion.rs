@@ -80,6 +80,16 @@ pub struct CoordinateMotion {
     pub q: Vec<f64>,
     /// u = dq/dt from the quintic GCV spline, row-major like `q` (rad/s or m/s).
     pub u: Vec<f64>,
+    /// Every frame OpenSim's first assembly sweep visits (`formCompleteStorages` runs over the
+    /// whole file, padding included when low-pass filtered): times, q, u as above. The analysed
+    /// frames are `sweep_offset .. sweep_offset + times.len()` of these.
+    pub sweep_times: Vec<f64>,
+    /// q of every sweep frame, row-major.
+    pub sweep_q: Vec<f64>,
+    /// u of every sweep frame, row-major.
+    pub sweep_u: Vec<f64>,
+    /// Index of the first analysed frame among the sweep frames.
+    pub sweep_offset: usize,
     /// How columns were matched.
     pub report: MotionReport,
 }
@@ -177,6 +187,9 @@ impl CoordinateMotion {
             columns.push(col);
         }
 
+        // the file's own time range (the default analysis range, also after padding)
+        let (file_first, file_last) = (times[0], times[times.len() - 1]);
+
         // optional low-pass filter (OpenSim filters the file's columns before the mapping;
         // filtering is linear and per column, so filtering the mapped columns is the same
         // except for columns that are not coordinates, which are not used anyway)
@@ -209,31 +222,38 @@ impl CoordinateMotion {
         }
 
         // frame range
-        let (first, last) = frame_range(&times, options.initial_time, options.final_time)
-            .ok_or_else(|| {
-                err(format!(
-                    "no frame in the time range [{:?}, {:?}] (file covers [{}, {}] s)",
-                    options.initial_time,
-                    options.final_time,
-                    times[0],
-                    times[n - 1]
-                ))
-            })?;
-        let kept = last + 1 - first;
-        let mut q = Vec::with_capacity(kept * nc);
-        let mut u = Vec::with_capacity(kept * nc);
-        for k in first..=last {
+        let (first, last) = frame_range(
+            &times,
+            Some(options.initial_time.unwrap_or(file_first)),
+            Some(options.final_time.unwrap_or(file_last)),
+        )
+        .ok_or_else(|| {
+            err(format!(
+                "no frame in the time range [{:?}, {:?}] (file covers [{}, {}] s)",
+                options.initial_time,
+                options.final_time,
+                times[0],
+                times[n - 1]
+            ))
+        })?;
+        let mut sweep_q = Vec::with_capacity(n * nc);
+        let mut sweep_u = Vec::with_capacity(n * nc);
+        for k in 0..n {
             for i in 0..nc {
-                q.push(columns[i][k]);
-                u.push(speeds[i][k]);
+                sweep_q.push(columns[i][k]);
+                sweep_u.push(speeds[i][k]);
             }
         }
         Ok(CoordinateMotion {
             source_name: source_name.to_string(),
             times: times[first..=last].to_vec(),
             coordinates: model.coordinates.iter().map(|c| c.name.clone()).collect(),
-            q,
-            u,
+            q: sweep_q[first * nc..(last + 1) * nc].to_vec(),
+            u: sweep_u[first * nc..(last + 1) * nc].to_vec(),
+            sweep_times: times,
+            sweep_q,
+            sweep_u,
+            sweep_offset: first,
             report,
         })
     }
@@ -253,6 +273,23 @@ impl CoordinateMotion {
     pub fn u_frame(&self, k: usize) -> &[f64] {
         let n = self.coordinates.len();
         &self.u[k * n..(k + 1) * n]
+    }
+
+    /// Number of frames of OpenSim's first assembly sweep (see [`CoordinateMotion::sweep_times`]).
+    pub fn num_sweep_frames(&self) -> usize {
+        self.sweep_times.len()
+    }
+
+    /// q of sweep frame `k`.
+    pub fn sweep_q_frame(&self, k: usize) -> &[f64] {
+        let n = self.coordinates.len();
+        &self.sweep_q[k * n..(k + 1) * n]
+    }
+
+    /// u of sweep frame `k`.
+    pub fn sweep_u_frame(&self, k: usize) -> &[f64] {
+        let n = self.coordinates.len();
+        &self.sweep_u[k * n..(k + 1) * n]
     }
 }
 

@@ -38,6 +38,11 @@ impl Tracker {
         })
     }
 
+    /// Makes `q` the configuration the next [`Tracker::track`] starts from.
+    pub fn reset(&mut self, q: &[f64]) {
+        self.internal_q = q.to_vec();
+    }
+
     /// OpenSim's `Model::assemble` on a state whose coordinates were set to `targets`
     /// (typed-model order; entries of dependent or locked coordinates are not goals): the
     /// assembler starts from the previous solution. On return the state holds the solution,

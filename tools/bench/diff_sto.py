@@ -76,10 +76,14 @@ def compare(a_path, b_path, abs_tol, rel_tol, n_worst):
     name = os.path.basename(b_path)
     if worst:
         d, label, t, a, b = worst[0]
-        print(f"{name}: worst |diff| {d:.3e} in {label} at t={t:g} ({a!r} vs {b!r}); "
-              f"{failures} values outside tolerance")
+        if d == 0:
+            print(f"{name}: identical")
+        else:
+            print(f"{name}: worst |diff| {d:.3e} in {label} at t={t:g} ({a!r} vs {b!r}); "
+                  f"{failures} values outside tolerance")
         for d, label, t, a, b in worst[1:n_worst]:
-            print(f"    {label}: {d:.3e} at t={t:g}")
+            if d > 0:
+                print(f"    {label}: {d:.3e} at t={t:g}")
     for p in problems:
         print(f"{name}: {p}")
     return failures == 0 and not problems
