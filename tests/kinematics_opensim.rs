@@ -356,12 +356,14 @@ fn mobl_kinematics_paths_and_moment_arms_match_opensim() {
 /// 2. `State::assemble` — a fresh assembly from the recorded independent q with the dependent
 ///    q where the previous posture left them (off their couplers).
 ///
-/// Both must reproduce OpenSim's assembled q (dependent and independent) within 1e-8 rad or m
-/// and satisfy the constraints to 1e-9. (The recorded independent values are OpenSim's
-/// results, ≤ 3e-8 from its targets, and serve as our targets; the dependent values are then
-/// fixed by the couplers. What is tested is that our assembler converges as far as OpenSim
-/// 4.6's: at the nominal accuracy Simbody 3.7 stopped up to 1.6e-5 away, hence
-/// `handsim::model::ASSEMBLER_ACCURACY_FACTOR`.)
+/// With the assembler accuracy at 1e-13 both must reproduce OpenSim's assembled q (dependent
+/// and independent) within 1e-8 rad or m and satisfy the constraints to 1e-9. The recorded
+/// independent values are OpenSim's results, ≤ 3e-8 from its targets, and serve as our
+/// targets; the dependent values are then fixed by the couplers, so this tests that our
+/// assembler converges as far as OpenSim 4.6's did. At OpenSim's nominal accuracy (1e-9) the
+/// Simbody we link (3.7) stops early after these large posture jumps: that run is reported
+/// (worst difference, not asserted — it is up to 1.6e-5 rad; see
+/// `State::set_assembly_accuracy`).
 fn assembly(key: &str, file: &str) {
     const TRACK_TOL: f64 = 1e-8;
     const IND_TOL: f64 = 1e-8;
@@ -371,6 +373,9 @@ fn assembly(key: &str, file: &str) {
     let m = &case.model;
     let n = m.coordinates().len();
     let mut st = State::new(m.clone()).unwrap();
+    let mut nominal = State::new(m.clone()).unwrap();
+    let mut worst_nominal = Worst::default();
+    st.set_assembly_accuracy(1e-13);
     let (mut worst_dep, mut worst_ind, mut worst_track) =
         (Worst::default(), Worst::default(), Worst::default());
     let mut worst_constraint = 0.0f64;
@@ -384,8 +389,17 @@ fn assembly(key: &str, file: &str) {
         out
     };
     let mut n_dep = 0;
-    for pi in 1..postures.len() {
+    // Every second posture keeps the test to a few seconds (each uses its predecessor).
+    let mut n_post = 0;
+    for pi in (1..postures.len()).step_by(2) {
+        n_post += 1;
         let (prev, this) = (ours(&postures[pi - 1]), ours(&postures[pi]));
+        // 0. OpenSim's continuation at the nominal accuracy (reported only).
+        nominal.assemble_from(&prev, &this).unwrap();
+        for c in 0..n {
+            let e = (nominal.q()[c] - this[c]).abs();
+            worst_nominal.add(e, || format!("posture {pi}, {}", m.coordinates()[c].name));
+        }
         // 1. OpenSim's continuation.
         st.assemble_from(&prev, &this).unwrap();
         for c in 0..n {
@@ -416,14 +430,17 @@ fn assembly(key: &str, file: &str) {
         "SUMMARY {key} assembly: {} postures; assemble_from (OpenSim continuation): worst q \
          error {:.2e} ({}); fresh assemble: {n_dep} dependent values, worst dependent error \
          {:.2e} ({}), worst independent {:.2e} ({}), worst constraint error \
-         {worst_constraint:.2e}",
-        postures.len() - 1,
+         {worst_constraint:.2e}; at the nominal accuracy 1e-9 (not asserted) assemble_from \
+         differs by up to {:.2e} ({})",
+        n_post,
         worst_track.err,
         worst_track.at,
         worst_dep.err,
         worst_dep.at,
         worst_ind.err,
-        worst_ind.at
+        worst_ind.at,
+        worst_nominal.err,
+        worst_nominal.at
     );
     assert!(n_dep > 0, "{key} has dependent coordinates");
     assert!(

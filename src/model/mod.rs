@@ -51,7 +51,7 @@ use handsim_path::PathDefinition;
 use crate::simbody::{BodyRef, CoordinateRef, MultibodyDescription, SimbodyError, System};
 
 pub use function_adapter::OpenSimFunction;
-pub use state::{State, ASSEMBLER_ACCURACY_FACTOR, PROJECTION_ACCURACY};
+pub use state::{State, PROJECTION_ACCURACY};
 
 /// Why a model could not be built; every variant names the model element at fault.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]

@@ -17,16 +17,6 @@ use crate::simbody::{
 /// assembly runs at a time. Assembly is not a hot call.
 pub(crate) static ASSEMBLY_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
-/// handsim's Simbody assembler accuracy = OpenSim's `assembly_accuracy` × this factor.
-///
-/// The Simbody this crate links (3.7, Debian) stops its Assembler much earlier than the Simbody
-/// inside OpenSim 4.6 (3.9) at the same accuracy setting: at 1e-9 it left tracked coordinates up
-/// to 6e-6 rad from their targets on ARMS and MoBL, where OpenSim 4.6 leaves them within 3e-8
-/// (tools/oracle/README.md). Measured against OpenSim's assembled postures
-/// (`tests/kinematics_opensim.rs`): factor 1 → 1.6e-5 rad, 1e-2 → 2.6e-7, 1e-4 → 2.6e-9,
-/// 1e-6 → 2.6e-11. 1e-4 reproduces OpenSim 4.6's assembled q to about 3e-9.
-pub const ASSEMBLER_ACCURACY_FACTOR: f64 = 1e-4;
-
 /// Relative accuracy of OpenSim's `projectQ`/`projectU` calls (Model::assemble,
 /// MomentArmSolver): 1e-10.
 pub const PROJECTION_ACCURACY: f64 = 1e-10;
@@ -91,7 +81,7 @@ impl State {
             cu[i] = c.default_speed;
         }
         let mut assembly = AssemblySpec {
-            accuracy: model.assembly_accuracy * ASSEMBLER_ACCURACY_FACTOR,
+            accuracy: model.assembly_accuracy,
             ..AssemblySpec::default()
         };
         for c in &model.coordinates {
@@ -255,9 +245,8 @@ impl State {
     /// free to satisfy constraints. Otherwise Simbody's Assembler: every non-dependent,
     /// unlocked coordinate tracked at its current value with weight 1, locked coordinates held
     /// (`lockQ`, their lock constraint off in the assembler), clamped ones restricted to their
-    /// range, enabled constraints hard, accuracy = `assembly_accuracy` ×
-    /// [`ASSEMBLER_ACCURACY_FACTOR`] (so that Simbody 3.7 converges as far as OpenSim 4.6's
-    /// Simbody does); then speeds projected
+    /// range, enabled constraints hard, accuracy = `assembly_accuracy` (change it with
+    /// [`State::set_assembly_accuracy`]); then speeds projected
     /// onto the velocity constraints. q and u are updated. Assemblies of different states are
     /// serialized process-wide (Simbody's optimizer is not reentrant).
     pub fn assemble(&mut self) -> Result<(), StateError> {
@@ -275,8 +264,8 @@ impl State {
     /// `q()` after the previous assembly) and tracks `targets` (coordinate order; entries of
     /// dependent and locked coordinates are not goals, locked ones are taken from `targets`).
     /// Without a ConstraintSet this is [`State::assemble`] at `targets`. The assembler stops at
-    /// a finite accuracy, so the result depends slightly on `start` (≈1e-9 rad on ARMS/MoBL
-    /// with [`ASSEMBLER_ACCURACY_FACTOR`]; up to 1e-5 rad at OpenSim's nominal setting).
+    /// a finite accuracy, so the result depends on `start` (up to ~1e-5 rad on ARMS/MoBL at
+    /// OpenSim's nominal 1e-9; ~1e-9 rad at 1e-13).
     pub fn assemble_from(&mut self, start: &[f64], targets: &[f64]) -> Result<(), StateError> {
         let n = self.model.coordinates.len();
         if start.len() != n || targets.len() != n {
@@ -305,6 +294,24 @@ impl State {
         }
         self.set_all_q(&begin)?;
         self.run_assembly(&spec)
+    }
+
+    /// The accuracy Simbody's Assembler is given (default: the model's `assembly_accuracy`).
+    ///
+    /// At the same setting, the Simbody this crate links (3.7) stops its Assembler earlier than
+    /// the Simbody inside OpenSim 4.6 (3.9) after large posture changes: on the kinematics
+    /// oracle's postures (ARMS, MoBL) 1e-9 leaves tracked coordinates up to 6e-6 rad from
+    /// their targets and the assembled q up to 1.6e-5 from OpenSim's, where OpenSim itself
+    /// stays within 3e-8 of its targets; 1e-13 reproduces OpenSim's assembled q to 2.6e-9
+    /// (`tests/kinematics_opensim.rs`). For small frame-to-frame steps (AnalyzeTool) the
+    /// nominal value matched OpenSim better, so it stays the default.
+    pub fn set_assembly_accuracy(&mut self, accuracy: f64) {
+        self.assembly.accuracy = accuracy;
+    }
+
+    /// The accuracy handed to Simbody's Assembler.
+    pub fn assembly_accuracy(&self) -> f64 {
+        self.assembly.accuracy
     }
 
     fn run_assembly(&mut self, spec: &AssemblySpec) -> Result<(), StateError> {
