@@ -286,7 +286,14 @@ fn kinematics(key: &str, file: &str) {
         }
     }
     let elapsed = t0.elapsed();
-    eprintln!("== {key}: {} postures in {elapsed:.2?}", postures.len());
+    summary!(
+        "TIMING {key}: {} postures (set q/u, realize, {} path lengths and speeds, {}×{} moment \
+         arms, comparisons) in {elapsed:.2?} (test profile)",
+        postures.len(),
+        nm,
+        m.paths().len(),
+        nc
+    );
     for (k, n) in case.doc["bodies"].as_array().unwrap().iter().enumerate() {
         eprintln!(
             "  body {:<22} origin {:.2e} m, rotation {:.2e} ({})",

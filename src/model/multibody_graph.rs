@@ -346,9 +346,11 @@ mod tests {
             graph_body("a", 1.0),
             graph_body("b", 1.0),
         ];
+        // ground→a, a→b, ground→b (weld): the weld reaches b at level 1, so the pin a→b is
+        // the joint left over (breadth first, as OpenSim's graph maker).
         let joints = [joint(0, 1, 1), joint(1, 2, 1), joint(0, 2, 0)];
         let g = build_graph(bodies.clone(), &joints).unwrap();
-        assert_eq!(g.loop_joints, vec![2]);
+        assert_eq!(g.loop_joints, vec![1]);
         let e = build_graph(bodies, &[joint(0, 1, 1)]).unwrap_err();
         assert!(e.contains("'b'"), "{e}");
     }
