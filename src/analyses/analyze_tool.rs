@@ -105,6 +105,11 @@ pub struct AnalyzeResults {
     pub body_positions: Option<StorageFile>,
     /// `LengtheningSpeed`, if requested.
     pub lengthening_speed: Option<StorageFile>,
+    /// Frames whose assembly failed. OpenSim then retries with the constraints relaxed to
+    /// weighted goals and goes on; handsim cannot relax them yet and goes on with the frame's
+    /// targets (dependent coordinates from the previous solution), so results at those frames
+    /// differ from OpenSim's. Each entry names the frame, its time and Simbody's message.
+    pub warnings: Vec<String>,
 }
 
 impl AnalyzeResults {
@@ -183,7 +188,7 @@ pub fn analyze(
         AssemblyMode::PerFrame => options.threads.clamp(1, n.max(1)),
     };
     let chunk = n.div_ceil(threads);
-    let rows: Vec<Result<Vec<FrameRow>>> = if threads == 1 {
+    let rows: Vec<Result<(Vec<FrameRow>, Vec<String>)>> = if threads == 1 {
         vec![plan.frames(model, motion, 0..n)]
     } else {
         std::thread::scope(|s| {
@@ -220,8 +225,11 @@ pub fn analyze(
         s.name = "LengtheningSpeed".to_string();
         s
     });
-    for chunk_rows in rows {
-        for row in chunk_rows? {
+    let mut warnings = Vec::new();
+    for chunk in rows {
+        let (chunk_rows, chunk_warnings) = chunk?;
+        warnings.extend(chunk_warnings);
+        for row in chunk_rows {
             length.push_row(row.time, &row.lengths);
             for (j, s) in moment_arms.iter_mut().enumerate() {
                 s.push_row(row.time, &row.moment_arms[j]);
@@ -240,7 +248,15 @@ pub fn analyze(
         moment_arms,
         body_positions,
         lengthening_speed,
+        warnings,
     })
+}
+
+fn relaxed_warning(frame: usize, time: f64, accuracy: f64) -> String {
+    format!(
+        "frame {frame} (t = {time} s): assembled only at the relaxed accuracy {accuracy:e} \
+         (OpenSim relaxes the constraints there instead; results at this frame may differ)"
+    )
 }
 
 /// One frame's recorded values.
@@ -315,7 +331,7 @@ impl<'a> Plan<'a> {
         model: &Arc<Model>,
         motion: &CoordinateMotion,
         range: std::ops::Range<usize>,
-    ) -> Result<Vec<FrameRow>> {
+    ) -> Result<(Vec<FrameRow>, Vec<String>)> {
         let mut st = State::new(Arc::clone(model)).map_err(|e| AnalysisError::Frame {
             frame: range.start,
             time: motion.times.get(range.start).copied().unwrap_or(f64::NAN),
@@ -326,6 +342,33 @@ impl<'a> Plan<'a> {
         let mut rotations = vec![[[0.0; 3]; 3]; self.bodies.len()];
         let mut origins = vec![[0.0; 3]; self.bodies.len()];
         let mut rows = Vec::with_capacity(range.len());
+        let mut warnings = Vec::new();
+        // a failed assembly: warn and go on from the frame's targets (see AnalyzeResults)
+        let give_up = |st: &mut State,
+                       frame: usize,
+                       time: f64,
+                       targets: &[f64],
+                       previous: &[f64],
+                       e: &dyn std::fmt::Display|
+         -> Result<(Vec<f64>, String)> {
+            let warning = format!(
+                "frame {frame} (t = {time} s): assembly failed, constraints not satisfied there \
+                 (OpenSim would relax them): {}",
+                e.to_string().lines().last().unwrap_or_default()
+            );
+            let q: Vec<f64> = model
+                .coordinates()
+                .iter()
+                .enumerate()
+                .map(|(i, c)| if c.dependent { previous[i] } else { targets[i] })
+                .collect();
+            st.set_all_q(&q).map_err(|e| AnalysisError::Frame {
+                frame,
+                time,
+                message: e.to_string(),
+            })?;
+            Ok((q, warning))
+        };
         let fail_at = |k: usize, message: String| AnalysisError::Frame {
             frame: k,
             time: motion.times[k],
@@ -349,18 +392,38 @@ impl<'a> Plan<'a> {
                         .map_err(|e| fail_at(range.start, e.to_string()))?;
                     let analysed = (motion.sweep_offset..motion.sweep_offset + motion.num_frames())
                         .contains(&k);
+                    let previous = st.q().to_vec();
                     match t.track(&mut st, target) {
-                        Ok(()) => *target = st.q().to_vec(),
+                        Ok(relaxed) => {
+                            if let (Some(a), true) = (relaxed, analysed) {
+                                warnings.push(relaxed_warning(
+                                    k - motion.sweep_offset,
+                                    motion.sweep_times[k],
+                                    a,
+                                ));
+                            }
+                            *target = st.q().to_vec();
+                        }
                         // outside the analysed range (e.g. low-pass padding beyond a coupler's
-                        // range) OpenSim goes on with a relaxed assembly; handsim keeps the
-                        // targets there and goes on too
-                        Err(_) if !analysed => t.reset(target),
+                        // range) quietly, inside with a warning
                         Err(e) => {
-                            return Err(AnalysisError::Frame {
-                                frame: k - motion.sweep_offset,
-                                time: motion.sweep_times[k],
-                                message: format!("assembly failed: {e}"),
-                            })
+                            let frame = k as isize - motion.sweep_offset as isize;
+                            let q = if analysed {
+                                let (q, w) = give_up(
+                                    &mut st,
+                                    frame as usize,
+                                    motion.sweep_times[k],
+                                    target,
+                                    &previous,
+                                    &e,
+                                )?;
+                                warnings.push(w);
+                                q
+                            } else {
+                                target.clone()
+                            };
+                            t.reset(&q);
+                            *target = q;
                         }
                     }
                 }
@@ -377,15 +440,26 @@ impl<'a> Plan<'a> {
             st.set_time(time);
             st.set_all_u(motion.u_frame(k))
                 .map_err(|e| fail(e.to_string()))?;
+            let previous = st.q().to_vec();
             if let Some(t) = tracker.as_mut() {
-                t.track(&mut st, &targets[j])
-                    .map_err(|e| fail(format!("assembly failed: {e}")))?;
+                match t.track(&mut st, &targets[j]) {
+                    Ok(Some(a)) => warnings.push(relaxed_warning(k, time, a)),
+                    Ok(None) => {}
+                    Err(e) => {
+                        let (q, w) = give_up(&mut st, k, time, &targets[j], &previous, &e)?;
+                        warnings.push(w);
+                        t.reset(&q);
+                    }
+                }
             } else {
                 st.set_all_q(motion.q_frame(k))
                     .map_err(|e| fail(e.to_string()))?;
                 for _ in 0..self.options.assembly_passes {
-                    st.assemble()
-                        .map_err(|e| fail(format!("assembly failed: {e}")))?;
+                    if let Err(e) = st.assemble() {
+                        let (_, w) = give_up(&mut st, k, time, motion.q_frame(k), &previous, &e)?;
+                        warnings.push(w);
+                        break;
+                    }
                 }
             }
             st.realize().map_err(|e| fail(e.to_string()))?;
@@ -450,6 +524,6 @@ impl<'a> Plan<'a> {
                 speeds,
             });
         }
-        Ok(rows)
+        Ok((rows, warnings))
     }
 }

@@ -42,15 +42,37 @@ impl Tracker {
     /// OpenSim's `Model::assemble` on a state whose coordinates were set to `targets`
     /// (typed-model order; entries of dependent or locked coordinates are not goals): the
     /// assembler starts from the previous solution. If that fails, OpenSim re-initialises the
-    /// assembler from the state passed in, and so does this (assembles at `targets`). On return
-    /// the state holds the solution.
-    pub fn track(&mut self, st: &mut State, targets: &[f64]) -> Result<(), StateError> {
+    /// assembler from the state passed in, and so does this (assembles at `targets`). If that
+    /// fails too, OpenSim relaxes the constraints into weighted goals (weight 20) and takes
+    /// that solution; handsim cannot relax them, and instead retries from the previous
+    /// solution with a looser accuracy ([`RELAXED_ACCURACIES`]), which accepts a comparable
+    /// constraint error. Returns the accuracy that succeeded if it was a relaxed one. On
+    /// success the state holds the solution.
+    pub fn track(&mut self, st: &mut State, targets: &[f64]) -> Result<Option<f64>, StateError> {
         let start = self.internal_q.clone();
+        let mut relaxed = None;
         if st.assemble_from(&start, targets).is_err() {
             st.set_all_q(targets)?;
-            st.assemble()?;
+            if let Err(e) = st.assemble() {
+                let nominal = st.model().assembly_accuracy();
+                let mut last = Err(e);
+                for &a in RELAXED_ACCURACIES {
+                    st.set_assembly_accuracy(a);
+                    last = st.assemble_from(&start, targets);
+                    if last.is_ok() {
+                        relaxed = Some(a);
+                        break;
+                    }
+                }
+                st.set_assembly_accuracy(nominal);
+                last?;
+            }
         }
         self.internal_q = st.q().to_vec();
-        Ok(())
+        Ok(relaxed)
     }
 }
+
+/// Assembler accuracies tried, in order, when an assembly fails at the model's accuracy
+/// (Simbody's constraint tolerance is a tenth of the accuracy: 1e-8, 1e-6).
+pub const RELAXED_ACCURACIES: &[f64] = &[1e-7, 1e-5];

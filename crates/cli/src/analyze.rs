@@ -140,6 +140,9 @@ pub fn run(args: &Args) -> Result<(), String> {
     let start = std::time::Instant::now();
     let results = analyze(&osim, &model, &motion, &analyze_options).map_err(|e| e.to_string())?;
     let seconds = start.elapsed().as_secs_f64();
+    for w in &results.warnings {
+        eprintln!("warning: {w}");
+    }
     let written = results
         .write(&args.out, args.precision)
         .map_err(|e| e.to_string())?;
