@@ -1,6 +1,7 @@
-//! One `System` shared by several threads, each with its own `State`: results are
-//! bit-identical to a single-threaded run (the System is read-only after topology realization;
-//! Rust axis functions are called concurrently).
+//! Several threads, each with its own `System` built from one shared description and its own
+//! `State`: results are bit-identical to a single-threaded run (the Rust axis functions are shared
+//! and called concurrently). `System` is `Send` but not `Sync`: Simbody constraints such as
+//! `CoordinateCoupler` keep mutable scratch storage in the system.
 
 use std::sync::Arc;
 
@@ -114,11 +115,11 @@ fn run(sys: &System, seed: u64) -> Vec<u64> {
 /// regardless of which thread runs them.
 #[test]
 fn threads_with_own_states_give_bit_identical_results() {
-    fn send_sync<T: Send + Sync>() {}
     fn send<T: Send>() {}
-    send_sync::<System>();
+    send::<System>();
     send::<handsim::simbody::State>();
-    let sys = Arc::new(System::build(&chain()).unwrap());
+    let desc = chain();
+    let sys = System::build(&desc).unwrap();
     let seeds: Vec<u64> = (1..=8)
         .map(|k| 0x9E3779B97F4A7C15u64.wrapping_mul(k))
         .collect();
@@ -127,8 +128,8 @@ fn threads_with_own_states_give_bit_identical_results() {
         let handles: Vec<_> = seeds
             .iter()
             .map(|&s| {
-                let sys = Arc::clone(&sys);
-                scope.spawn(move || run(&sys, s))
+                let desc = &desc;
+                scope.spawn(move || run(&System::build(desc).unwrap(), s))
             })
             .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
@@ -136,12 +137,11 @@ fn threads_with_own_states_give_bit_identical_results() {
     for (k, (a, b)) in serial.iter().zip(&parallel).enumerate() {
         assert!(a == b, "seed {k}: parallel results differ from serial ones");
     }
-    // States move between threads too.
+    // Systems and their States move between threads too.
     let st = sys.default_state().unwrap();
-    let sys2 = Arc::clone(&sys);
     std::thread::spawn(move || {
         let mut st = st;
-        sys2.realize(&mut st, Stage::Position).unwrap();
+        sys.realize(&mut st, Stage::Position).unwrap();
     })
     .join()
     .unwrap();

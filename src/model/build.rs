@@ -434,7 +434,8 @@ impl Model {
         let paths = super::paths::build_paths(osim, &body_of_osim)?;
         let mut model = Model {
             name: osim.name.clone(),
-            system,
+            nq: system.nq(),
+            nu: system.nu(),
             description: desc,
             bodies,
             coordinates,

@@ -48,7 +48,7 @@ use std::collections::HashMap;
 use handsim_osim::MotionType;
 use handsim_path::PathDefinition;
 
-use crate::simbody::{BodyRef, CoordinateRef, MultibodyDescription, SimbodyError, System};
+use crate::simbody::{BodyRef, CoordinateRef, MultibodyDescription, SimbodyError};
 
 pub use function_adapter::OpenSimFunction;
 pub use state::{State, PROJECTION_ACCURACY};
@@ -211,10 +211,13 @@ pub fn pose_index(body: BodyRef) -> usize {
 /// The simulator model: a Simbody system built from an OpenSim model, its coordinate table,
 /// constraints and paths. Immutable and `Send + Sync`; all per-simulation data lives in
 /// [`State`] (which also owns its own Simbody system built from [`Model::description`], since
-/// Simbody's coupler constraints are not safe to evaluate concurrently; see [`Model::system`]).
+/// Simbody's coupler constraints keep mutable scratch storage — `CoordinateCoupler` fills a
+/// `mutable Vector temp` in every error evaluation — so states of one system cannot be realized
+/// from several threads at once; observed in `tests/model_build_threads.rs`).
 pub struct Model {
     pub(crate) name: String,
-    pub(crate) system: System,
+    pub(crate) nq: usize,
+    pub(crate) nu: usize,
     pub(crate) description: MultibodyDescription,
     pub(crate) bodies: Vec<BodyInfo>,
     pub(crate) coordinates: Vec<CoordinateInfo>,
@@ -245,16 +248,14 @@ impl Model {
     pub fn name(&self) -> &str {
         &self.name
     }
-    /// The model's Simbody system, for its layout (nq, nu, q/u indices, mobility ranges).
-    ///
-    /// Every [`State`] realizes its own copy built from the same description: Simbody keeps
-    /// scratch storage inside some constraint implementations (`CoordinateCoupler` has a
-    /// `mutable Vector temp` it fills in every error evaluation), so two threads realizing
-    /// states of *one* system race on it (observed: non-identical results and failing
-    /// projections in `tests/model_build_threads.rs`). Do not realize states of this system
-    /// from several threads at once.
-    pub fn system(&self) -> &System {
-        &self.system
+    /// Number of generalized coordinates q of the Simbody system (Ball/Free joints pad q with an
+    /// unused slot, so this can exceed the number of OpenSim coordinates).
+    pub fn nq(&self) -> usize {
+        self.nq
+    }
+    /// Number of generalized speeds u of the Simbody system.
+    pub fn nu(&self) -> usize {
+        self.nu
     }
 
     /// The plain-data description the systems are built from.

@@ -107,7 +107,7 @@ impl State {
         self.realize()?;
         self.check_coordinate(i)?;
         self.ensure_coupling(i)?;
-        let nu = self.model().system().nu();
+        let nu = self.model().nu();
         Ok(&self.coupling[i * nu..(i + 1) * nu])
     }
 
@@ -139,7 +139,7 @@ impl State {
         self.check_coordinate(i)?;
         self.ensure_coupling(i)?;
         self.unit_tension_forces(p)?;
-        let nu = self.model().system().nu();
+        let nu = self.model().nu();
         let c = &self.coupling[i * nu..(i + 1) * nu];
         Ok(c.iter().zip(&self.generalized).map(|(a, b)| a * b).sum())
     }
@@ -160,7 +160,7 @@ impl State {
         for i in 0..nc {
             self.ensure_coupling(i)?;
         }
-        let nu = model.system().nu();
+        let nu = model.nu();
         for p in 0..np {
             self.unit_tension_forces(p)?;
             for i in 0..nc {

@@ -135,15 +135,14 @@ pub struct System {
     nconstraints: usize,
 }
 
-// SAFETY: after `system_finalize` (realizeTopology) the C++ system is only accessed through const
-// references: Simbody keeps every mutable quantity (variables and the realization cache) in the
-// `SimTK::State`, so concurrent realizations of *different* States of one System do not race.
-// The callback table is immutable after construction and holds only `Send + Sync` functions;
-// the C++ `RustFunction` objects hold nothing but the table pointer and an index. The tests
-// `simbody_threads.rs` check bit-identical results across threads.
+// SAFETY: the C++ system owns all its memory and refers to no thread-local data, and the callback
+// table holds only `Send + Sync` functions, so moving a System to another thread is sound.
+// It is deliberately NOT `Sync`: although Simbody keeps variables and the realization cache in the
+// `SimTK::State`, some constraint implementations keep `mutable` scratch storage in the system
+// itself (`Constraint::CoordinateCoupler` fills a `mutable Vector temp` on every error
+// evaluation), so realizing two States of one System from two threads races. Threads each use a
+// System of their own, built from the same description (see `handsim::model::State`).
 unsafe impl Send for System {}
-// SAFETY: see `Send` above; `&System` only reaches const Simbody methods.
-unsafe impl Sync for System {}
 
 /// One Simbody `State` (q, u, time, constraint enable flags and the realization cache) of one
 /// [`System`]. Each thread or simulation owns its own.
