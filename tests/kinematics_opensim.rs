@@ -24,6 +24,11 @@
 //!   set, so the wrap decision itself can go either way there: mismatches at those postures
 //!   are counted separately and allowed for the muscles whose wrap set differs.
 
+// `!(err <= tol)` is deliberate throughout: a NaN error must count as a failure.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Index loops over parallel arrays (ours vs the reference) read better than zipped iterators here.
+#![allow(clippy::needless_range_loop)]
+
 use std::sync::Arc;
 
 use handsim::model::{Model, State};
@@ -508,7 +513,7 @@ fn finite_difference(key: &str, file: &str) {
     let Some(case) = load(key, file) else { return };
     let m = &case.model;
     let osim = handsim::osim::read(
-        &models_dir().join(file),
+        models_dir().join(file),
         &handsim::osim::ReadOptions::default(),
     )
     .unwrap()
