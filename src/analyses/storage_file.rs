@@ -143,6 +143,8 @@ mod tests {
     use super::*;
 
     #[test]
+    // The literals are the decimal expansions printf prints; their excess digits are the point.
+    #[allow(clippy::excessive_precision)]
     fn numbers_like_printf() {
         // Expected strings are glibc printf("%25.17f") output (copied from OpenSim files in
         // tests/reference/analyze); exact.
