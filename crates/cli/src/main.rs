@@ -7,7 +7,7 @@
 //! * `handsim analyze --model M --coordinates MOT --out DIR [...]` — OpenSim AnalyzeTool
 //!   MuscleAnalysis lengths/moment arms and BodyKinematics positions (see [`analyze`]).
 //! * `handsim bench paths --model M [--repeat N] [--threads T] [--compare-opensim]` — path
-//!   evaluation speed, and the ratio to OpenSim (see [`bench`]).
+//!   evaluation speed, and the ratio to OpenSim (see [`mod@bench`]).
 //!
 //! Errors are printed as `error: <located message>` on stderr with exit code 2.
 #![warn(missing_docs)]
