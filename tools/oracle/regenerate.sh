@@ -28,12 +28,14 @@ run() {
   "$py" "$@"
   echo "   ($(( $(date +%s) - start )) s)"
 }
-for script in $(scripts tools/oracle/cheap.txt); do run "$script"; done
+# Each line of a list is a script and its arguments (word-split on purpose; no quoting).
+# shellcheck disable=SC2086
+while read -r line; do run $line; done < <(scripts tools/oracle/cheap.txt)
 if [ $expensive = 1 ]; then
-  for script in $(scripts tools/oracle/expensive.txt); do run "$script"; done
+  while read -r line; do run $line; done < <(scripts tools/oracle/expensive.txt)
 fi
 if [ $check = 1 ]; then
-  for script in $(scripts tools/oracle/expensive.txt); do run "$script" --check-inputs; done
+  while read -r line; do run $line --check-inputs; done < <(scripts tools/oracle/expensive.txt)
 fi
 if [ $check = 1 ]; then
   "$py" tools/oracle/compare_reference.py "$snapshot/reference" tests/reference
