@@ -1,6 +1,8 @@
 #include "shim.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -8,6 +10,14 @@
 #include "SimTKcommon.h"
 #include "Simbody.h"
 #include "simbody/internal/AssemblyCondition_QValue.h"
+#include "simmath/RungeKutta2Integrator.h"
+#include "simmath/RungeKutta3Integrator.h"
+#include "simmath/RungeKuttaFeldbergIntegrator.h"
+#include "simmath/RungeKuttaMersonIntegrator.h"
+#include "simmath/SemiExplicitEuler2Integrator.h"
+#include "simmath/ExplicitEulerIntegrator.h"
+#include "simmath/VerletIntegrator.h"
+#include "simmath/TimeStepper.h"
 
 // The cxx-generated declarations of the Rust side (FunctionTable, table_value, ...).
 #include "handsim/src/simbody/bridge.rs.h"
@@ -32,6 +42,11 @@ struct SimbodySystem::Impl {
     std::vector<SimTK::ConstraintIndex> constraints;
     SimTK::State default_state;
     bool finalized = false;
+    // The Rust force callback active during the current call (see shim.h, "forward dynamics"),
+    // and flat scratch arrays the custom force fills for it (no allocation per evaluation).
+    // Mutable: written through const references, one thread at a time (System is not Sync).
+    mutable ForceCallback* active_force = nullptr;
+    mutable std::vector<double> f_q, f_u, f_x, f_v, f_body, f_mob;
 };
 SimbodySystem::SimbodySystem(std::unique_ptr<Impl> i) : impl(std::move(i)) {}
 SimbodySystem::~SimbodySystem() = default;
@@ -167,7 +182,89 @@ private:
     int nargs_;
 };
 
+// ---- the one Force::Custom whose forces Rust computes ----------------------------------------
+
+class RustForce : public SimTK::Force::Custom::Implementation {
+public:
+    explicit RustForce(const SimbodySystem::Impl* sys) : sys_(sys) {}
+
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<Vec3>&, SimTK::Vector& mobilityForces) const override {
+        ForceCallback* cb = sys_->active_force;
+        if (cb == nullptr) return;
+        const SimbodySystem::Impl& S = *sys_;
+        const int nb = S.matter.getNumBodies();
+        const int nq = s.getNQ(), nu = s.getNU();
+        S.f_q.resize(nq);
+        S.f_u.resize(nu);
+        S.f_x.resize(12 * static_cast<std::size_t>(nb - 1));
+        S.f_v.resize(6 * static_cast<std::size_t>(nb - 1));
+        S.f_body.assign(6 * static_cast<std::size_t>(nb - 1), 0.0);
+        S.f_mob.assign(nu, 0.0);
+        for (int i = 0; i < nq; ++i) S.f_q[i] = s.getQ()[i];
+        for (int i = 0; i < nu; ++i) S.f_u[i] = s.getU()[i];
+        for (int b = 1; b < nb; ++b) {
+            const MobilizedBody& m = S.matter.getMobilizedBody(MobilizedBodyIndex(b));
+            put_transform(m.getBodyTransform(s), &S.f_x[12 * (b - 1)]);
+            const SimTK::SpatialVec& v = m.getBodyVelocity(s);
+            for (int i = 0; i < 3; ++i) {
+                S.f_v[6 * (b - 1) + i] = v[0][i];
+                S.f_v[6 * (b - 1) + 3 + i] = v[1][i];
+            }
+        }
+        using CS = rust::Slice<const double>;
+        using MS = rust::Slice<double>;
+        const bool ok = force_callback(*cb, s.getTime(), CS(S.f_q.data(), S.f_q.size()),
+                                       CS(S.f_u.data(), S.f_u.size()),
+                                       CS(S.f_x.data(), S.f_x.size()),
+                                       CS(S.f_v.data(), S.f_v.size()),
+                                       MS(S.f_body.data(), S.f_body.size()),
+                                       MS(S.f_mob.data(), S.f_mob.size()));
+        if (!ok) {
+            // The Rust side recorded the error; poison the forces so nothing silently goes on.
+            std::fill(S.f_body.begin(), S.f_body.end(), SimTK::NaN);
+            std::fill(S.f_mob.begin(), S.f_mob.end(), SimTK::NaN);
+        }
+        for (int b = 1; b < nb; ++b) {
+            const double* f = &S.f_body[6 * (b - 1)];
+            bodyForces[b] += SimTK::SpatialVec(Vec3(f[0], f[1], f[2]), Vec3(f[3], f[4], f[5]));
+        }
+        for (int i = 0; i < nu; ++i) mobilityForces[i] += S.f_mob[i];
+    }
+
+    Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+    bool dependsOnlyOnPositions() const override { return false; }
+
+private:
+    const SimbodySystem::Impl* sys_;
+};
+
+// Makes `cb` the active force callback of `sys` for the lifetime of this guard.
+class ActiveForce {
+public:
+    ActiveForce(const SimbodySystem::Impl& sys, ForceCallback& cb) : sys_(sys) {
+        need(sys_.active_force == nullptr, "a force callback is already active on this system");
+        sys_.active_force = &cb;
+    }
+    ~ActiveForce() { sys_.active_force = nullptr; }
+    ActiveForce(const ActiveForce&) = delete;
+    ActiveForce& operator=(const ActiveForce&) = delete;
+
+private:
+    const SimbodySystem::Impl& sys_;
+};
+
 }  // namespace
+
+struct SimbodyIntegrator::Impl {
+    explicit Impl(const SimbodySystem::Impl& s) : sys(&s) {}
+    const SimbodySystem::Impl* sys;
+    std::unique_ptr<SimTK::Integrator> integ;
+    std::unique_ptr<SimTK::TimeStepper> stepper;
+    bool every_internal_step = false;
+};
+SimbodyIntegrator::SimbodyIntegrator(std::unique_ptr<Impl> i) : impl(std::move(i)) {}
+SimbodyIntegrator::~SimbodyIntegrator() = default;
 
 rust::String simbody_version() {
     int major = 0, minor = 0, build = 0;
@@ -197,6 +294,8 @@ std::unique_ptr<SimbodySystem> new_system(rust::Slice<const double> gravity,
     const SimTK::UnitVec3 direction =
         magnitude == 0 ? SimTK::UnitVec3(0, -1, 0) : SimTK::UnitVec3(g / magnitude);
     SimTK::Force::Gravity(sys->impl->forces, sys->impl->matter, direction, magnitude);
+    // The one force Rust computes (inactive, i.e. zero, unless a callback is active).
+    SimTK::Force::Custom(sys->impl->forces, new RustForce(sys->impl.get()));
     return sys;
 }
 
@@ -543,6 +642,124 @@ void constraint_forces(const SimbodySystem& sys, const SimbodyState& st, std::si
             body_forces[6 * b + 3 + i] = F[b][1][i];
         }
     for (int i = 0; i < nu; ++i) mobility_forces[i] = m[i];
+}
+
+// ---- forward dynamics -----------------------------------------------------------------------
+
+void realize_with_force(const SimbodySystem& sys, SimbodyState& st, std::int32_t stage,
+                        ForceCallback& cb) {
+    need(stage >= SimTK::Stage::Model && stage <= SimTK::Stage::Report, "invalid stage");
+    const SimbodySystem::Impl& S = finalized(sys);
+    ActiveForce guard(S, cb);
+    st.impl->state.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+    S.system.realize(st.impl->state, SimTK::Stage(stage));
+}
+
+void state_get_qdot(const SimbodyState& st, rust::Slice<double> out) {
+    at_stage(st.impl->state, SimTK::Stage::Velocity, "qdot");
+    const SimTK::Vector& a = st.impl->state.getQDot();
+    need_len(out.size(), a.size(), "qdot buffer");
+    for (int i = 0; i < a.size(); ++i) out[i] = a[i];
+}
+
+void system_energy(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    need_len(out.size(), 2, "energy buffer");
+    at_stage(st.impl->state, SimTK::Stage::Dynamics, "energy");
+    out[0] = S.system.calcKineticEnergy(st.impl->state);
+    out[1] = S.system.calcPotentialEnergy(st.impl->state);
+}
+
+std::unique_ptr<SimbodyIntegrator> new_integrator(const SimbodySystem& sys, std::int32_t method,
+                                                  double accuracy, double constraint_tolerance,
+                                                  double min_step, double max_step,
+                                                  std::int32_t internal_step_limit,
+                                                  double final_time, bool every_internal_step) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    auto out = std::make_unique<SimbodyIntegrator>(std::make_unique<SimbodyIntegrator::Impl>(S));
+    SimbodyIntegrator::Impl& I = *out->impl;
+    switch (method) {
+        case 0: I.integ.reset(new SimTK::RungeKuttaMersonIntegrator(S.system)); break;
+        case 1: I.integ.reset(new SimTK::RungeKuttaFeldbergIntegrator(S.system)); break;
+        case 2: I.integ.reset(new SimTK::SemiExplicitEuler2Integrator(S.system)); break;
+        case 3: I.integ.reset(new SimTK::RungeKutta3Integrator(S.system)); break;
+        case 4: I.integ.reset(new SimTK::RungeKutta2Integrator(S.system)); break;
+        case 5: I.integ.reset(new SimTK::ExplicitEulerIntegrator(S.system)); break;
+        case 6: I.integ.reset(new SimTK::VerletIntegrator(S.system)); break;
+        default: need(false, "unknown integrator method");
+    }
+    // Order as OpenSim's Manager: accuracy first (it does not touch the constraint tolerance,
+    // whose default is accuracy/10 until set explicitly).
+    if (!std::isnan(accuracy)) I.integ->setAccuracy(accuracy);
+    if (!std::isnan(constraint_tolerance)) I.integ->setConstraintTolerance(constraint_tolerance);
+    if (!std::isnan(min_step)) I.integ->setMinimumStepSize(min_step);
+    if (!std::isnan(max_step)) I.integ->setMaximumStepSize(max_step);
+    if (internal_step_limit > 0) I.integ->setInternalStepLimit(internal_step_limit);
+    if (!std::isnan(final_time)) I.integ->setFinalTime(final_time);
+    I.integ->setReturnEveryInternalStep(every_internal_step);
+    I.every_internal_step = every_internal_step;
+    return out;
+}
+
+void integrator_initialize(const SimbodySystem& sys, SimbodyIntegrator& integ,
+                           const SimbodyState& st, ForceCallback& cb) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    need(integ.impl->sys == &S, "the integrator belongs to another system");
+    ActiveForce guard(S, cb);
+    SimbodyIntegrator::Impl& I = *integ.impl;
+    I.stepper.reset(new SimTK::TimeStepper(S.system, *I.integ));
+    I.stepper->setReportAllSignificantStates(I.every_internal_step);
+    SimTK::State s = st.impl->state;
+    s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+    I.stepper->initialize(s);
+}
+
+std::int32_t integrator_step_to(const SimbodySystem& sys, SimbodyIntegrator& integ,
+                                double report_time, ForceCallback& cb) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    need(integ.impl->sys == &S, "the integrator belongs to another system");
+    need(integ.impl->stepper != nullptr, "the integrator is not initialized");
+    ActiveForce guard(S, cb);
+    return static_cast<std::int32_t>(integ.impl->stepper->stepTo(report_time));
+}
+
+void integrator_get_state(const SimbodyIntegrator& integ, SimbodyState& st) {
+    need(integ.impl->stepper != nullptr, "the integrator is not initialized");
+    st.impl->state = integ.impl->integ->getState();
+}
+
+double integrator_time(const SimbodyIntegrator& integ) {
+    return integ.impl->stepper ? integ.impl->integ->getTime() : SimTK::NaN;
+}
+
+void integrator_counts(const SimbodyIntegrator& integ, rust::Slice<std::int64_t> out) {
+    need_len(out.size(), 6, "integrator count buffer");
+    const SimTK::Integrator& i = *integ.impl->integ;
+    out[0] = i.getNumStepsTaken();
+    out[1] = i.getNumStepsAttempted();
+    out[2] = i.getNumRealizations();
+    out[3] = i.getNumProjections();
+    out[4] = i.getNumErrorTestFailures();
+    out[5] = i.getNumConvergenceTestFailures();
+}
+
+void integrator_step_sizes(const SimbodyIntegrator& integ, rust::Slice<double> out) {
+    need_len(out.size(), 3, "integrator step size buffer");
+    need(integ.impl->stepper != nullptr, "the integrator is not initialized");
+    const SimTK::Integrator& i = *integ.impl->integ;
+    out[0] = i.getPreviousStepSizeTaken();
+    out[1] = i.getActualInitialStepSizeTaken();
+    out[2] = i.getPredictedNextStepSize();
+}
+
+std::int32_t integrator_termination(const SimbodyIntegrator& integ) {
+    const SimTK::Integrator& i = *integ.impl->integ;
+    if (!integ.impl->stepper || !i.isSimulationOver()) return -1;
+    return static_cast<std::int32_t>(i.getTerminationReason());
+}
+
+rust::String integrator_method_name(const SimbodyIntegrator& integ) {
+    return rust::String(integ.impl->integ->getMethodName());
 }
 
 }  // namespace handsim

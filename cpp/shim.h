@@ -21,6 +21,8 @@ namespace handsim {
 
 // Rust-owned table of functions (opaque to C++); defined by the bridge.
 struct FunctionTable;
+// Rust-owned force callback (opaque to C++); defined by the bridge (src/simbody/force.rs).
+struct ForceCallback;
 
 // One multibody system: matter + forces + gravity. Mutable while being built; after
 // `system_finalize` it is only ever used through const references (all per-use data lives in
@@ -39,6 +41,16 @@ public:
     struct Impl;
     explicit SimbodyState(std::unique_ptr<Impl> impl);
     ~SimbodyState();
+    std::unique_ptr<Impl> impl;
+};
+
+// A Simbody integrator (RK-Merson, ...) and TimeStepper advancing states of one SimbodySystem.
+// Holds a reference to the system, which must outlive it.
+class SimbodyIntegrator {
+public:
+    struct Impl;
+    explicit SimbodyIntegrator(std::unique_ptr<Impl> impl);
+    ~SimbodyIntegrator();
     std::unique_ptr<Impl> impl;
 };
 
@@ -166,5 +178,54 @@ void constraint_layout(const SimbodySystem& sys, const SimbodyState& st, std::si
 void constraint_forces(const SimbodySystem& sys, const SimbodyState& st, std::size_t c,
                        rust::Slice<std::size_t> bodies, rust::Slice<double> body_forces,
                        rust::Slice<double> mobility_forces);
+
+// ---- forward dynamics (Rust forces through one Force::Custom) -------------------------------
+//
+// Every system carries one Force::Custom (added by new_system). Its calcForce calls the Rust
+// ForceCallback that is *active* on the system, and adds nothing when none is. A callback is
+// active only for the duration of a call that receives it (realize_with_force, the integrator
+// functions below); the slot lives in the system, which is why a SimbodySystem must be used by
+// one thread at a time (the Rust System is Send, not Sync). The callback receives t, q, u, the
+// body transforms (12 per non-ground body) and spatial velocities (6 per non-ground body) and
+// fills body forces (6 per non-ground body: torque, force; Ground frame; about the body origin)
+// and mobility forces (nu), both zeroed before the call.
+
+// Drops every cached result at Stage::Dynamics and above, then realizes `stage` with `cb`
+// active (so forces are always recomputed by this callback).
+void realize_with_force(const SimbodySystem& sys, SimbodyState& st, std::int32_t stage,
+                        ForceCallback& cb);
+// q̇ (nq). Needs Stage::Velocity.
+void state_get_qdot(const SimbodyState& st, rust::Slice<double> out);
+// Kinetic energy and potential energy of Simbody's own forces (gravity; the Rust force reports
+// 0) in J: out = [kinetic, potential]. Needs Stage::Dynamics.
+void system_energy(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out);
+
+// A new integrator. `method`: 0 RungeKuttaMerson, 1 RungeKuttaFeldberg, 2 SemiExplicitEuler2,
+// 3 RungeKutta3, 4 RungeKutta2, 5 ExplicitEuler, 6 Verlet. Settings that are NaN (or, for
+// internal_step_limit, <= 0) are left at Simbody's defaults. `every_internal_step`: stepTo
+// returns after every accepted internal step (Integrator::setReturnEveryInternalStep and
+// TimeStepper::setReportAllSignificantStates), as OpenSim's Manager.
+std::unique_ptr<SimbodyIntegrator> new_integrator(const SimbodySystem& sys, std::int32_t method,
+                                                  double accuracy, double constraint_tolerance,
+                                                  double min_step, double max_step,
+                                                  std::int32_t internal_step_limit,
+                                                  double final_time, bool every_internal_step);
+// TimeStepper::initialize from a copy of `st` (realizes it, so `cb` is called).
+void integrator_initialize(const SimbodySystem& sys, SimbodyIntegrator& integ,
+                           const SimbodyState& st, ForceCallback& cb);
+// TimeStepper::stepTo(report_time) with `cb` active; returns the SuccessfulStepStatus code.
+std::int32_t integrator_step_to(const SimbodySystem& sys, SimbodyIntegrator& integ,
+                                double report_time, ForceCallback& cb);
+// Copies the integrator's current state (Integrator::getState) into `st`.
+void integrator_get_state(const SimbodyIntegrator& integ, SimbodyState& st);
+double integrator_time(const SimbodyIntegrator& integ);
+// out = [steps taken, steps attempted, realizations, projections, error-test failures,
+// convergence failures] (6).
+void integrator_counts(const SimbodyIntegrator& integ, rust::Slice<std::int64_t> out);
+// out = [previous step size taken, actual initial step size, predicted next step size] (s).
+void integrator_step_sizes(const SimbodyIntegrator& integ, rust::Slice<double> out);
+// Whether the simulation is over, and if so its TerminationReason code (else -1).
+std::int32_t integrator_termination(const SimbodyIntegrator& integ);
+rust::String integrator_method_name(const SimbodyIntegrator& integ);
 
 }  // namespace handsim

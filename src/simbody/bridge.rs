@@ -15,6 +15,23 @@ pub(crate) mod ffi {
         fn table_derivative(t: &FunctionTable, index: usize, components: &[i32], x: &[f64]) -> f64;
         /// Highest derivative order function `index` supports.
         fn table_max_derivative_order(t: &FunctionTable, index: usize) -> i32;
+
+        /// A Rust force model borrowed for one realize/integrate call (see `force.rs`).
+        type ForceCallback<'a>;
+        /// Fills `body_forces` (6 per non-ground body) and `mobility_forces` (nu), both zeroed
+        /// by the caller; false when the force model failed or panicked (its message is kept in
+        /// `cb`).
+        #[allow(clippy::too_many_arguments)]
+        fn force_callback(
+            cb: &mut ForceCallback,
+            t: f64,
+            q: &[f64],
+            u: &[f64],
+            transforms: &[f64],
+            velocities: &[f64],
+            body_forces: &mut [f64],
+            mobility_forces: &mut [f64],
+        ) -> bool;
     }
 
     unsafe extern "C++" {
@@ -22,6 +39,7 @@ pub(crate) mod ffi {
 
         type SimbodySystem;
         type SimbodyState;
+        type SimbodyIntegrator;
 
         fn simbody_version() -> String;
         fn body_xyz_rotation(angles: &[f64], out: &mut [f64]) -> Result<()>;
@@ -148,8 +166,52 @@ pub(crate) mod ffi {
             mobility_forces: &mut [f64],
         ) -> Result<()>;
         fn mass_matrix(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+
+        fn realize_with_force(
+            sys: &SimbodySystem,
+            st: Pin<&mut SimbodyState>,
+            stage: i32,
+            cb: &mut ForceCallback,
+        ) -> Result<()>;
+        fn state_get_qdot(st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        fn system_energy(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        #[allow(clippy::too_many_arguments)]
+        fn new_integrator(
+            sys: &SimbodySystem,
+            method: i32,
+            accuracy: f64,
+            constraint_tolerance: f64,
+            min_step: f64,
+            max_step: f64,
+            internal_step_limit: i32,
+            final_time: f64,
+            every_internal_step: bool,
+        ) -> Result<UniquePtr<SimbodyIntegrator>>;
+        fn integrator_initialize(
+            sys: &SimbodySystem,
+            integ: Pin<&mut SimbodyIntegrator>,
+            st: &SimbodyState,
+            cb: &mut ForceCallback,
+        ) -> Result<()>;
+        fn integrator_step_to(
+            sys: &SimbodySystem,
+            integ: Pin<&mut SimbodyIntegrator>,
+            report_time: f64,
+            cb: &mut ForceCallback,
+        ) -> Result<i32>;
+        fn integrator_get_state(
+            integ: &SimbodyIntegrator,
+            st: Pin<&mut SimbodyState>,
+        ) -> Result<()>;
+        fn integrator_time(integ: &SimbodyIntegrator) -> f64;
+        fn integrator_counts(integ: &SimbodyIntegrator, out: &mut [i64]) -> Result<()>;
+        fn integrator_step_sizes(integ: &SimbodyIntegrator, out: &mut [f64]) -> Result<()>;
+        fn integrator_termination(integ: &SimbodyIntegrator) -> i32;
+        fn integrator_method_name(integ: &SimbodyIntegrator) -> String;
     }
 }
+
+pub(crate) use super::force::{force_callback, ForceCallback};
 
 pub(crate) use super::functions::{
     table_derivative, table_max_derivative_order, table_value, FunctionTable,

@@ -11,7 +11,9 @@
 mod bridge;
 mod description;
 mod error;
+mod force;
 mod functions;
+mod integrator;
 mod system;
 
 pub use description::{
@@ -19,8 +21,13 @@ pub use description::{
     CoordinateRef, Mobilizer, MultibodyDescription, SpatialAxis, Transform,
 };
 pub use error::SimbodyError;
+pub use force::{ForceInput, ForceModel, ForceOutput, NoForce};
 pub use functions::{
     AxisFunction, ConstantFunction, CouplerResidual, LinearFunction, SharedFunction,
+};
+pub use integrator::{
+    simulate, Integrator, IntegratorMethod, IntegratorSettings, IntegratorStats, StepStatus,
+    Trajectory, TrajectoryRow,
 };
 pub use system::{
     add_point_force, body_xyz_rotation, pose, AssemblySpec, ConstraintForces, MobilityRange,

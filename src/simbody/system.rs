@@ -764,3 +764,23 @@ pub fn body_xyz_rotation(angles: [f64; 3]) -> [[f64; 3]; 3] {
     ffi::body_xyz_rotation(&angles, &mut m).expect("fixed-size arrays");
     [[m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]]
 }
+
+// Crate-internal access to the FFI handles for the forward-dynamics modules (`force.rs`,
+// `integrator.rs`), which live beside this one.
+impl System {
+    pub(crate) fn ffi(&self) -> &ffi::SimbodySystem {
+        self.sys()
+    }
+    pub(crate) fn check_owner(&self, st: &State) -> Result<(), SimbodyError> {
+        self.check(st)
+    }
+}
+
+impl State {
+    pub(crate) fn ffi(&self) -> &ffi::SimbodyState {
+        self.raw_ref()
+    }
+    pub(crate) fn ffi_mut(&mut self) -> std::pin::Pin<&mut ffi::SimbodyState> {
+        self.raw_mut()
+    }
+}
