@@ -527,9 +527,11 @@ fn absurd_nesting_is_an_error_not_a_stack_overflow() {
     t.push_str(&"<components>".repeat(depth));
     t.push_str(&"</components>".repeat(depth));
     t.push_str("</Model></OpenSimDocument>");
+    // The XML layer caps nesting (xml::MAX_DEPTH) before the typed reader sees the tree.
     let e = err(&t);
-    assert_eq!(e.kind, ErrorKind::InvalidValue, "{e}");
+    assert_eq!(e.kind, ErrorKind::Xml, "{e}");
     assert!(e.message.contains("nested deeper"), "{e}");
+    assert!(e.to_string().starts_with("t.osim:1:"), "{e}");
 }
 
 #[test]
