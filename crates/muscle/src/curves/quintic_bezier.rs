@@ -1,0 +1,418 @@
+//! Smooth segmented curves made of quintic Bézier "corner" segments (OpenSim's
+//! `SmoothSegmentedFunction` + `SegmentedQuinticBezierToolkit`).
+//!
+//! A segment is the parametric curve `x(u) = Σᵢ C(5,i)(1−u)^{5−i}uⁱ Xᵢ`, `y(u)` likewise,
+//! `u ∈ [0, 1]`. A *corner* joins `(x0, y0)` with slope `s0` to `(x1, y1)` with slope `s1`: with
+//! `C` the intersection of the two tangent lines and `c ∈ [0, 1]` the *scaled* curviness
+//! (`0.1 + 0.8·curviness`), the control points are
+//! `P0 = (x0,y0)`, `P1 = P2 = P0 + c(C − P0)`, `P3 = P4 = P5 + c(C − P5)`, `P5 = (x1,y1)`.
+//!
+//! Evaluation at `x` inside `[x_first, x_last]` picks the segment with `X0 ≤ x < X5` (the last
+//! segment when `x = x_last`), solves `x(u) = x` for `u` (Newton, residual
+//! `|x(u) − x| ≤ 100·ε`, as OpenSim) and returns `y(u)`, `dy/dx = y′/x′` and
+//! `d²y/dx² = (y″/x′ − y′x″/x′²)/x′`. Outside, the curve continues linearly with the end slope
+//! (the second derivative is 0 there). A NaN argument gives NaN.
+//!
+//! Construction stores the control points and, per segment, the interpolating natural cubic
+//! spline of u through 100 samples `(x(uᵢ), uᵢ)` that OpenSim also uses as the Newton starting
+//! guess; evaluation allocates nothing.
+
+use crate::MuscleError;
+
+/// OpenSim's Newton tolerance on `|x(u) − x|` (`UTOL = 100·ε`).
+const U_TOLERANCE: f64 = 100.0 * f64::EPSILON;
+/// OpenSim's Newton iteration cap for the inversion (`MAXITER`).
+const NEWTON_ITERATIONS: usize = 20;
+/// Samples per segment of the starting-guess spline u(x) (OpenSim: `NUM_SAMPLE_PTS = 100`).
+const GUESS_SAMPLES: usize = 100;
+/// Iteration cap of the bracketed fallback (bisection guarantees convergence well before).
+const FALLBACK_ITERATIONS: usize = 200;
+
+/// Value and first two derivatives of a curve at one abscissa.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CurveSample {
+    /// y(x).
+    pub value: f64,
+    /// dy/dx.
+    pub d1: f64,
+    /// d²y/dx².
+    pub d2: f64,
+}
+
+/// One quintic Bézier segment: six x and six y control points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QuinticBezierSegment {
+    /// X control points X0..X5.
+    pub x: [f64; 6],
+    /// Y control points Y0..Y5.
+    pub y: [f64; 6],
+    /// Starting guess for the inversion: natural cubic spline of u through
+    /// `(x(uᵢ), uᵢ)`, `uᵢ = i/99` (OpenSim fits the same interpolating spline).
+    guess: NaturalCubicSpline,
+}
+
+/// An interpolating natural cubic spline (second derivative 0 at both ends), used for the
+/// starting guess u(x). Built once; evaluation allocates nothing.
+#[derive(Debug, Clone, PartialEq)]
+struct NaturalCubicSpline {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    /// Second derivatives at the knots.
+    m: Vec<f64>,
+}
+
+impl NaturalCubicSpline {
+    /// Knots must be strictly increasing; otherwise the spline degenerates to `None`.
+    fn new(x: Vec<f64>, y: Vec<f64>) -> Option<Self> {
+        let n = x.len();
+        if n < 3 || x.windows(2).any(|w| !(w[1] > w[0])) {
+            return None;
+        }
+        // tridiagonal system for the interior second derivatives (Thomas algorithm)
+        let mut m = vec![0.0; n];
+        let mut c = vec![0.0; n];
+        let mut d = vec![0.0; n];
+        for i in 1..n - 1 {
+            let h0 = x[i] - x[i - 1];
+            let h1 = x[i + 1] - x[i];
+            let rhs = 6.0 * ((y[i + 1] - y[i]) / h1 - (y[i] - y[i - 1]) / h0);
+            let diag = 2.0 * (h0 + h1) - h0 * c[i - 1];
+            c[i] = h1 / diag;
+            d[i] = (rhs - h0 * d[i - 1]) / diag;
+        }
+        for i in (1..n - 1).rev() {
+            m[i] = d[i] - c[i] * m[i + 1];
+        }
+        Some(Self { x, y, m })
+    }
+
+    fn value(&self, t: f64) -> f64 {
+        let x = &self.x;
+        let n = x.len();
+        // interval k with x[k] <= t < x[k+1] (end intervals extend outward)
+        let k = match x.partition_point(|&v| v <= t) {
+            0 => 0,
+            p if p >= n => n - 2,
+            p => p - 1,
+        };
+        let h = x[k + 1] - x[k];
+        let a = (x[k + 1] - t) / h;
+        let b = (t - x[k]) / h;
+        a * self.y[k]
+            + b * self.y[k + 1]
+            + ((a * a * a - a) * self.m[k] + (b * b * b - b) * self.m[k + 1]) * (h * h) / 6.0
+    }
+}
+
+/// The quintic Bézier polynomial `Σ C(5,i)(1−u)^{5−i}uⁱ pᵢ` (order 0) and its first and second
+/// u-derivatives (orders 1, 2), in Bernstein form on the control-point differences:
+/// `B′ = 5 Σ C(4,i)(1−u)^{4−i}uⁱ Δpᵢ`, `B″ = 20 Σ C(3,i)(1−u)^{3−i}uⁱ Δ²pᵢ`.
+///
+/// OpenSim expands the Bernstein weights in powers of u instead; where dy/du nearly vanishes
+/// (the flat ends of the FV curve) that form loses ~1e-14 absolute to cancellation, which the
+/// difference form avoids (checked against 40-digit arithmetic, see the crate's tests).
+#[inline]
+fn bezier(p: &[f64; 6], u: f64, order: usize) -> f64 {
+    let v = 1.0 - u;
+    match order {
+        0 => {
+            let (u2, v2) = (u * u, v * v);
+            let (u3, v3) = (u2 * u, v2 * v);
+            v3 * v2 * p[0]
+                + 5.0 * v2 * v2 * u * p[1]
+                + 10.0 * v3 * u2 * p[2]
+                + 10.0 * v2 * u3 * p[3]
+                + 5.0 * v * u2 * u2 * p[4]
+                + u3 * u2 * p[5]
+        }
+        1 => {
+            let (u2, v2) = (u * u, v * v);
+            5.0 * (v2 * v2 * (p[1] - p[0])
+                + 4.0 * v2 * v * u * (p[2] - p[1])
+                + 6.0 * v2 * u2 * (p[3] - p[2])
+                + 4.0 * v * u2 * u * (p[4] - p[3])
+                + u2 * u2 * (p[5] - p[4]))
+        }
+        _ => {
+            20.0 * (v * v * v * (p[2] - 2.0 * p[1] + p[0])
+                + 3.0 * v * v * u * (p[3] - 2.0 * p[2] + p[1])
+                + 3.0 * v * u * u * (p[4] - 2.0 * p[3] + p[2])
+                + u * u * u * (p[5] - 2.0 * p[4] + p[3]))
+        }
+    }
+}
+
+impl QuinticBezierSegment {
+    /// Builds a segment from explicit control points.
+    pub fn new(x: [f64; 6], y: [f64; 6]) -> Self {
+        let us: Vec<f64> = (0..GUESS_SAMPLES)
+            .map(|i| i as f64 / (GUESS_SAMPLES - 1) as f64)
+            .collect();
+        let xs: Vec<f64> = us.iter().map(|&u| bezier(&x, u, 0)).collect();
+        let guess = NaturalCubicSpline::new(xs, us).unwrap_or(NaturalCubicSpline {
+            x: Vec::new(),
+            y: Vec::new(),
+            m: Vec::new(),
+        });
+        Self { x, y, guess }
+    }
+
+    /// The corner segment from `(x0, y0)` with slope `dydx0` to `(x1, y1)` with slope `dydx1`;
+    /// `c` is the scaled curviness (`0.1 + 0.8·curviness`), in `[0, 1]`.
+    ///
+    /// Errors (as OpenSim) if `c ∉ [0, 1]` or the tangent intersection does not form a
+    /// C-shaped corner (the chord must be longer than both distances to the intersection).
+    #[allow(clippy::too_many_arguments)]
+    pub fn corner(
+        curve: &'static str,
+        x0: f64,
+        y0: f64,
+        dydx0: f64,
+        x1: f64,
+        y1: f64,
+        dydx1: f64,
+        c: f64,
+    ) -> Result<Self, MuscleError> {
+        if !(0.0..=1.0).contains(&c) {
+            return Err(MuscleError::InvalidCurveParameter {
+                curve,
+                message: format!("scaled curviness {c} must be in [0, 1]"),
+            });
+        }
+        // intersection of the two tangent lines (midpoint abscissa if nearly parallel)
+        let xc = if (dydx0 - dydx1).abs() > f64::EPSILON.sqrt() {
+            (y1 - y0 - x1 * dydx1 + x0 * dydx0) / (dydx0 - dydx1)
+        } else {
+            (x1 + x0) / 2.0
+        };
+        let yc = (xc - x1) * dydx1 + y1;
+        // the corner must be C-shaped: chord longer than both legs
+        let leg0 = (xc - x0).powi(2) + (yc - y0).powi(2);
+        let leg1 = (xc - x1).powi(2) + (yc - y1).powi(2);
+        let chord = (x1 - x0).powi(2) + (y1 - y0).powi(2);
+        if !(chord > leg0 && chord > leg1) {
+            return Err(MuscleError::InvalidCurveParameter {
+                curve,
+                message: format!(
+                    "the tangent lines at ({x0}, {y0}) slope {dydx0} and ({x1}, {y1}) slope \
+                     {dydx1} do not form a C-shaped corner"
+                ),
+            });
+        }
+        let xm0 = x0 + c * (xc - x0);
+        let ym0 = y0 + c * (yc - y0);
+        let xm1 = x1 + c * (xc - x1);
+        let ym1 = y1 + c * (yc - y1);
+        Ok(Self::new(
+            [x0, xm0, xm0, xm1, xm1, x1],
+            [y0, ym0, ym0, ym1, ym1, y1],
+        ))
+    }
+
+    /// Solves `x(u) = x` for `u ∈ [0, 1]` (x must lie in `[X0, X5]`): OpenSim's Newton
+    /// iteration (spline starting guess, u clamped to [0, 1], stop at `|x(u) − x| ≤ 100ε`, at
+    /// most 20 steps); where OpenSim would give up, a bracketed Newton/bisection finishes.
+    fn solve_u(&self, x: f64) -> f64 {
+        let mut u = if self.guess.x.is_empty() {
+            0.5
+        } else {
+            self.guess.value(x).clamp(0.0, 1.0)
+        };
+        let mut f = bezier(&self.x, u, 0) - x;
+        let mut iter = 0;
+        while f.abs() > U_TOLERANCE && iter < NEWTON_ITERATIONS {
+            let df = bezier(&self.x, u, 1);
+            if df.abs() > 0.0 {
+                u = (u - f / df).clamp(0.0, 1.0);
+                f = bezier(&self.x, u, 0) - x;
+            } else {
+                break;
+            }
+            iter += 1;
+        }
+        if f.abs() <= U_TOLERANCE {
+            return u;
+        }
+        self.solve_u_bracketed(x)
+    }
+
+    /// Safeguarded Newton on `[0, 1]` (x(u) is non-decreasing on a valid corner).
+    fn solve_u_bracketed(&self, x: f64) -> f64 {
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        let mut u = 0.5;
+        for _ in 0..FALLBACK_ITERATIONS {
+            let f = bezier(&self.x, u, 0) - x;
+            if f.abs() <= U_TOLERANCE {
+                break;
+            }
+            if f < 0.0 {
+                lo = u;
+            } else {
+                hi = u;
+            }
+            let df = bezier(&self.x, u, 1);
+            let un = u - f / df;
+            u = if df > 0.0 && un > lo && un < hi {
+                un
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= f64::EPSILON {
+                break;
+            }
+        }
+        u
+    }
+
+    /// Value and first two derivatives at parameter `u`.
+    fn sample_at_u(&self, u: f64) -> CurveSample {
+        let dxdu = bezier(&self.x, u, 1);
+        let dydu = bezier(&self.y, u, 1);
+        let d2xdu2 = bezier(&self.x, u, 2);
+        let d2ydu2 = bezier(&self.y, u, 2);
+        let inv = 1.0 / dxdu;
+        CurveSample {
+            value: bezier(&self.y, u, 0),
+            d1: dydu / dxdu,
+            d2: (d2ydu2 * inv - dydu / (dxdu * dxdu) * d2xdu2) * inv,
+        }
+    }
+}
+
+/// A chain of quintic Bézier segments with linear extrapolation outside `[x0, x1]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SmoothSegmentedCurve {
+    segments: Vec<QuinticBezierSegment>,
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    dydx0: f64,
+    dydx1: f64,
+}
+
+impl SmoothSegmentedCurve {
+    /// A curve from its segments (ordered, contiguous), domain `[x0, x1]`, end values
+    /// `y0`, `y1` and the extrapolation slopes `dydx0` (left) and `dydx1` (right).
+    pub fn new(
+        segments: Vec<QuinticBezierSegment>,
+        (x0, x1): (f64, f64),
+        (y0, y1): (f64, f64),
+        (dydx0, dydx1): (f64, f64),
+    ) -> Self {
+        Self {
+            segments,
+            x0,
+            x1,
+            y0,
+            y1,
+            dydx0,
+            dydx1,
+        }
+    }
+
+    /// The segments.
+    pub fn segments(&self) -> &[QuinticBezierSegment] {
+        &self.segments
+    }
+
+    /// Domain `[x0, x1]` of the Bézier part.
+    pub fn domain(&self) -> (f64, f64) {
+        (self.x0, self.x1)
+    }
+
+    /// Value, slope and curvature at `x` (linear extrapolation outside the domain; NaN for NaN).
+    pub fn sample(&self, x: f64) -> CurveSample {
+        if x < self.x0 {
+            return CurveSample {
+                value: self.y0 + self.dydx0 * (x - self.x0),
+                d1: self.dydx0,
+                d2: 0.0,
+            };
+        }
+        if x > self.x1 {
+            return CurveSample {
+                value: self.y1 + self.dydx1 * (x - self.x1),
+                d1: self.dydx1,
+                d2: 0.0,
+            };
+        }
+        if x.is_nan() {
+            return CurveSample {
+                value: f64::NAN,
+                d1: f64::NAN,
+                d2: f64::NAN,
+            };
+        }
+        let n = self.segments.len();
+        let seg = self
+            .segments
+            .iter()
+            .find(|s| x >= s.x[0] && x < s.x[5])
+            .unwrap_or(&self.segments[n - 1]);
+        seg.sample_at_u(seg.solve_u(x))
+    }
+
+    /// y(x).
+    #[inline]
+    pub fn value(&self, x: f64) -> f64 {
+        self.sample(x).value
+    }
+
+    /// (y(x), dy/dx).
+    #[inline]
+    pub fn value_and_derivative(&self, x: f64) -> (f64, f64) {
+        let s = self.sample(x);
+        (s.value, s.d1)
+    }
+
+    /// The derivative of order 0, 1 or 2 (OpenSim's `calcDerivative(x, order)`); `None` for
+    /// other orders.
+    pub fn derivative(&self, x: f64, order: usize) -> Option<f64> {
+        let s = self.sample(x);
+        match order {
+            0 => Some(s.value),
+            1 => Some(s.d1),
+            2 => Some(s.d2),
+            _ => None,
+        }
+    }
+}
+
+/// OpenSim's curviness scaling: `c = 0.1 + 0.8·curviness`.
+#[inline]
+pub fn scale_curviness(curviness: f64) -> f64 {
+    0.1 + 0.8 * curviness
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Analytic: a corner with equal slopes on a straight line reproduces the line. Tolerance
+    // 3e-14: the inversion stops at |x(u) − x| ≤ 100ε = 2.2e-14, and dy/dx = 1.
+    #[test]
+    fn straight_corner_is_a_line() {
+        let s = QuinticBezierSegment::corner("test", 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 0.5);
+        // parallel tangents ⇒ xC = midpoint; the corner is still valid and linear
+        let s = s.unwrap();
+        let c = SmoothSegmentedCurve::new(vec![s], (0.0, 1.0), (0.0, 1.0), (1.0, 1.0));
+        for k in 0..=20 {
+            let x = k as f64 / 20.0;
+            let v = c.sample(x);
+            assert!((v.value - x).abs() < 3e-14, "{x}: {v:?}");
+            assert!((v.d1 - 1.0).abs() < 1e-12, "{x}: {v:?}");
+        }
+        assert_eq!(c.value(2.0), 2.0);
+        assert_eq!(c.derivative(-1.0, 2), Some(0.0));
+        assert!(c.value(f64::NAN).is_nan());
+    }
+
+    #[test]
+    fn bad_corner_is_an_error() {
+        assert!(QuinticBezierSegment::corner("t", 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.5).is_ok());
+        assert!(QuinticBezierSegment::corner("t", 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 1.5).is_err());
+        // tangent intersection behind the start point
+        assert!(QuinticBezierSegment::corner("t", 0.0, 0.0, -1.0, 1.0, 1.0, -1.0, 0.5).is_err());
+    }
+}

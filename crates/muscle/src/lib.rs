@@ -1,0 +1,57 @@
+//! OpenSim 4.6's `Millard2012EquilibriumMuscle`, reproduced number for number.
+//!
+//! The crate knows curves, pennation, equilibrium, fibre velocity and activation — not bodies,
+//! paths, XML or Simbody. It takes numbers (a [`Millard2012Parameters`], the path length and
+//! lengthening speed, the activation and fibre-length states, the excitation) and gives numbers
+//! ([`MuscleEvaluation`]: fibre length and velocity, forces, the tendon force the path carries,
+//! state derivatives). SI units: m, m/s, N, rad, s.
+//!
+//! | concept | module |
+//! |---|---|
+//! | quintic Bézier corners and segmented curves | [`curves::quintic_bezier`] |
+//! | active force–length, force–velocity (+ inverse), passive fibre and tendon force–length | [`curves`] |
+//! | fixed-width pennation | [`pennation`] |
+//! | first-order activation dynamics | [`activation`] |
+//! | parameters, fix-ups, per-evaluation quantities | [`millard2012`] |
+//! | static fibre equilibrium (`computeInitialFiberEquilibrium`) | [`equilibrium`] |
+//!
+//! Construction validates every parameter as OpenSim does and returns a [`MuscleError`]
+//! instead of throwing; evaluation never panics and allocates nothing.
+//!
+//! ```
+//! use handsim_muscle::{equilibrium, Millard2012Muscle, Millard2012Parameters, MuscleInput};
+//! let m = Millard2012Muscle::new(Millard2012Parameters::default())?;
+//! // damped model: fal minimum forced to 0 at finalize (trap 7)
+//! assert_eq!(m.active_force_length_curve().parameters().minimum_value, 0.0);
+//! let eq = equilibrium::compute_initial_fiber_equilibrium(&m, 0.5, 0.3)?;
+//! let lce = eq.fiber_length().unwrap();
+//! let out = m.evaluate(&MuscleInput {
+//!     path_length: 0.3, lengthening_speed: 0.0, activation: 0.5, fiber_length: lce, excitation: 0.5,
+//! })?;
+//! // at equilibrium the fibre force along the tendon equals the tendon force
+//! assert!((out.dynamics.fiber_force_along_tendon - out.dynamics.tendon_force).abs() < 1e-4);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+#![warn(missing_docs)]
+// Parameter checks are written `!(condition)` on purpose, like OpenSim's `SimTK_ERRCHK(condition)`:
+// a NaN fails the condition and is rejected.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::manual_range_contains)]
+
+pub mod activation;
+pub mod curves;
+pub mod equilibrium;
+mod error;
+pub mod millard2012;
+pub mod pennation;
+
+pub use activation::FirstOrderActivation;
+pub use equilibrium::{compute_initial_fiber_equilibrium, Equilibrium, EquilibriumState};
+pub use error::{EquilibriumError, MuscleError};
+pub use millard2012::{
+    DynamicsInfo, LengthInfo, Millard2012Muscle, Millard2012Parameters, Millard2012Variant,
+    MuscleEvaluation, MuscleInput, VelocityInfo,
+};
+pub use pennation::FixedWidthPennation;
+
+/// SimTK's `SignificantReal` = ε^(7/8) ≈ 2.0e-14.
+pub const SIGNIFICANT_REAL: f64 = 2.0097183471152322e-14;
