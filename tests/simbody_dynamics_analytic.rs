@@ -528,3 +528,61 @@ fn integrator_settings() {
     let foreign = other.default_state().unwrap();
     assert!(integ.initialize(&foreign, &mut NoForce).is_err());
 }
+
+/// At its minimum step size Simbody's RK-Merson accepts steps that fail the error test (it
+/// counts them, it does not fail): a bang-bang torque τ = −1e4·sign(q) at accuracy 1e-12 with
+/// steps of at least 1e-3 s runs to the end in 1000 minimum steps, all error-test failures
+/// visible in the stats. A state that overflows (finite force, infinite acceleration) is an
+/// `Err` that says where it happened.
+#[test]
+fn minimum_step_and_overflow() {
+    let sys = system(
+        [0.0; 3],
+        vec![body(
+            "p",
+            1.0,
+            [0.0, -0.5, 0.0],
+            [0.01, 0.01, 0.01, 0.0, 0.0, 0.0],
+            BodyRef::Ground,
+            Mobilizer::Pin,
+        )],
+    );
+    let mut bang =
+        |input: &ForceInput<'_>, out: &mut ForceOutput<'_>| -> Result<(), SimbodyError> {
+            out.mobility_forces[0] = -1e4 * input.q[0].signum();
+            Ok(())
+        };
+    let mut st = sys.default_state().unwrap();
+    st.set_q(&[0.1]).unwrap();
+    let s = IntegratorSettings {
+        accuracy: Some(1e-12),
+        min_step: Some(1e-3),
+        ..IntegratorSettings::manager()
+    };
+    let traj = simulate(&sys, &mut st, &s, 1.0, &mut bang).expect("runs at the minimum step");
+    assert_eq!(traj.stats.steps_taken, 1000);
+    assert!(traj.stats.error_test_failures > 0);
+
+    let mut huge = |_: &ForceInput<'_>, out: &mut ForceOutput<'_>| -> Result<(), SimbodyError> {
+        out.mobility_forces[0] = f64::MAX;
+        Ok(())
+    };
+    let mut st = sys.default_state().unwrap();
+    match simulate(
+        &sys,
+        &mut st,
+        &IntegratorSettings::manager(),
+        1.0,
+        &mut huge,
+    ) {
+        Ok(t) => panic!(
+            "overflow accepted: {} rows, last {:?}",
+            t.rows.len(),
+            t.rows.last()
+        ),
+        Err(e) => {
+            println!("{}", e.message);
+            assert!(e.message.contains("t = "), "{}", e.message);
+        }
+    }
+}

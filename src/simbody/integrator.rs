@@ -149,6 +149,17 @@ impl StepStatus {
     }
 }
 
+/// Why a simulation ended (Simbody's `Integrator::TerminationReason`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TerminationReason {
+    /// The final time was reached.
+    ReachedFinalTime,
+    /// An error occurred that the integrator could not handle.
+    UnrecoverableError,
+    /// An event handler asked to stop.
+    EventHandlerRequestedTermination,
+}
+
 /// Work counters of an integrator since it was created.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub struct IntegratorStats {
@@ -314,7 +325,17 @@ impl<'s> Integrator<'s> {
 
     /// Whether the integrator reached its final time or otherwise ended the simulation.
     pub fn is_simulation_over(&self) -> bool {
-        ffi::integrator_termination(self.raw_ref()) >= 0
+        self.termination_reason().is_some()
+    }
+
+    /// Why the simulation ended, or `None` while it is not over.
+    pub fn termination_reason(&self) -> Option<TerminationReason> {
+        match ffi::integrator_termination(self.raw_ref()) {
+            1 => Some(TerminationReason::ReachedFinalTime),
+            2 => Some(TerminationReason::UnrecoverableError),
+            3 => Some(TerminationReason::EventHandlerRequestedTermination),
+            _ => None,
+        }
     }
 
     /// Simbody's name of the method, e.g. `"RungeKuttaMerson"`.
@@ -347,7 +368,8 @@ pub struct Trajectory {
 /// final time is set on the integrator (overriding `settings.final_time`), then `stepTo(final)`
 /// is called until the simulation ends, recording the initial state and the state after every
 /// return with time advanced (one row per accepted internal step when
-/// `settings.every_internal_step`). On success `st` holds the final state.
+/// `settings.every_internal_step`). On success `st` holds the final state. A simulation that
+/// ends other than at the final time is an error (OpenSim only logs it).
 pub fn simulate(
     system: &System,
     st: &mut State,
@@ -389,18 +411,27 @@ pub fn simulate(
         if advanced {
             record(&integ, st)?;
         }
-        match status {
-            StepStatus::EndOfSimulation => break,
-            StepStatus::ReachedStepLimit if !advanced => {
+        match (integ.termination_reason(), status) {
+            (Some(TerminationReason::ReachedFinalTime), _) => break,
+            (Some(r), _) => {
+                return Err(SimbodyError::new(format!(
+                    "simulate: the integrator ended the simulation at t = {} s: {r:?}",
+                    integ.time()
+                )))
+            }
+            (None, StepStatus::EndOfSimulation) => {
+                return Err(SimbodyError::new(format!(
+                    "simulate: end of simulation at t = {} s without a termination reason",
+                    integ.time()
+                )))
+            }
+            (None, StepStatus::ReachedStepLimit) if !advanced => {
                 return Err(SimbodyError::new(format!(
                     "simulate: internal step limit reached at t = {} s without progress",
                     integ.time()
                 )))
             }
-            _ => {}
-        }
-        if integ.is_simulation_over() {
-            break;
+            (None, _) => {}
         }
     }
     Ok(Trajectory {

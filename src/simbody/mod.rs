@@ -27,7 +27,7 @@ pub use functions::{
 };
 pub use integrator::{
     simulate, Integrator, IntegratorMethod, IntegratorSettings, IntegratorStats, StepStatus,
-    Trajectory, TrajectoryRow,
+    TerminationReason, Trajectory, TrajectoryRow,
 };
 pub use system::{
     add_point_force, body_xyz_rotation, pose, AssemblySpec, ConstraintForces, MobilityRange,
