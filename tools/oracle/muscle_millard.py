@@ -22,6 +22,11 @@ Writes tests/reference/muscle/millard2012.json with three sections:
                tendon length, normalized fiber velocity, forces, actuation and the state
                derivatives (getStateVariableDerivativeValue).
 
+  synthetic  one-muscle models built here (ground, a slider body, a straight two-point path of
+             length q): classic Hill (beta = 0), damped with non-default curves, rigid tendon
+             (damped and undamped) and ignore_activation_dynamics — equilibrium and explicit
+             states as for ARMS.
+
 Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/muscle_millard.py      (about 2 s)
 Env:  HANDSIM_SHARED_MODELS (default <repo>/../shared/models); the ARMS section is skipped with a
       loud SKIPPED line if the model is missing.
@@ -298,10 +303,11 @@ def set_excitation(model, s, mu, u):
 def record_state(model, s, mu):
     model.realizeAcceleration(s)
     rigid = mu.get_ignore_tendon_compliance()
+    no_act = mu.get_ignore_activation_dynamics()
     out = {
         "path_length": f(mu.getLength(s)), "lengthening_speed": f(mu.getLengtheningSpeed(s)),
         "excitation": f(mu.getExcitation(s)),
-        "activation_state": f(mu.getStateVariableValue(s, "activation")),
+        "activation_state": None if no_act else f(mu.getStateVariableValue(s, "activation")),
         "fiber_length_state": None if rigid else f(mu.getStateVariableValue(s, "fiber_length")),
         "activation": f(mu.getActivation(s)),
         "fiber_length": f(mu.getFiberLength(s)), "pennation_angle": f(mu.getPennationAngle(s)),
@@ -317,7 +323,7 @@ def record_state(model, s, mu):
         "passive_fiber_damping_force": f(mu.getPassiveFiberDampingForce(s)),
         "fiber_force": f(mu.getFiberForce(s)), "fiber_force_along_tendon": f(mu.getFiberForceAlongTendon(s)),
         "tendon_force": f(mu.getTendonForce(s)), "actuation": f(mu.getActuation(s)),
-        "activation_derivative": f(mu.getStateVariableDerivativeValue(s, "activation")),
+        "activation_derivative": None if no_act else f(mu.getStateVariableDerivativeValue(s, "activation")),
         "fiber_length_derivative": None if rigid else f(mu.getStateVariableDerivativeValue(s, "fiber_length")),
     }
     return out
@@ -388,11 +394,99 @@ def arms_section():
             "equilibrium": equilibrium, "states": states}, arms_sets
 
 
+# ---- synthetic one-muscle models (variants ARMS does not have) -------------------------------------
+SYNTHETIC = [
+    # name, Fiso, ofl, tsl, penn, beta, rigid, ignore_act, extra setup
+    ("classic_hill", 500.0, 0.05, 0.2, 0.2, 0.0, False, False),
+    ("damped_custom", 300.0, 0.06, 0.19, 0.35, 0.05, False, False),
+    ("rigid", 400.0, 0.05, 0.2, 0.1, 0.1, True, False),
+    ("rigid_undamped", 400.0, 0.05, 0.2, 0.0, 0.0, True, False),
+    ("ignore_activation", 200.0, 0.05, 0.2, 0.15, 0.1, False, True),
+]
+
+
+def synthetic_model(name, fiso, ofl, tsl, penn, beta, rigid, no_act):
+    """Ground, a body on a slider along ground x, and one muscle from the ground origin to the
+    body origin: path length = |q|, lengthening speed = q' for q > 0."""
+    m = osim.Model()
+    m.setName(name)
+    b = osim.Body("b", 1.0, osim.Vec3(0), osim.Inertia(1))
+    m.addBody(b)
+    m.addJoint(osim.SliderJoint("slider", m.getGround(), b))
+    mu = osim.Millard2012EquilibriumMuscle(name, fiso, ofl, tsl, penn)
+    mu.setFiberDamping(beta)
+    mu.set_ignore_tendon_compliance(rigid)
+    mu.set_ignore_activation_dynamics(no_act)
+    if name == "damped_custom":
+        mu.set_max_contraction_velocity(8.0)
+        mu.set_maximum_pennation_angle(1.2)
+        mu.set_ActiveForceLengthCurve(osim.ActiveForceLengthCurve(0.5, 0.8, 1.6, 0.5, 0.05))
+        mu.set_ForceVelocityCurve(osim.ForceVelocityCurve(0.05, 0.3, 4.0, 0.02, 0.2, 1.6, 0.3, 0.7))
+        fpe = osim.FiberForceLengthCurve()
+        fpe.setCurveStrains(-0.05, 0.5)
+        fpe.setOptionalProperties(0.3, 4.0, 0.4)
+        mu.set_FiberForceLengthCurve(fpe)
+        fse = osim.TendonForceLengthCurve()
+        fse.setStrainAtOneNormForce(0.06)
+        fse.setOptionalProperties(30.0, 0.5, 0.8)
+        mu.set_TendonForceLengthCurve(fse)
+    mu.addNewPathPoint("origin", m.getGround(), osim.Vec3(0, 0, 0))
+    mu.addNewPathPoint("insertion", b, osim.Vec3(0, 0, 0))
+    m.addForce(mu)
+    s = m.initSystem()
+    return m, s, osim.Millard2012EquilibriumMuscle.safeDownCast(m.getMuscles().get(0))
+
+
+def synthetic_section():
+    out = []
+    for spec in SYNTHETIC:
+        name, _, ofl, _, _, _, rigid, no_act = spec
+        m, s, mu = synthetic_model(*spec)
+        coord = m.getCoordinateSet().get(0)
+        entry = {"name": name, "params": muscle_params(mu), "states": [], "equilibrium": []}
+        if not rigid:
+            for q in [0.2, 0.24, 0.27]:
+                for a in [0.05, 1.0]:
+                    coord.setValue(s, q)
+                    coord.setSpeedValue(s, 0.0)
+                    if no_act:
+                        set_excitation(m, s, mu, a)
+                    else:
+                        mu.setStateVariableValue(s, "activation", a)
+                    m.equilibrateMuscles(s)
+                    m.realizeVelocity(s)
+                    entry["equilibrium"].append({
+                        "path_length": f(mu.getLength(s)), "activation_state": f(a),
+                        "activation": f(mu.getActivation(s)),
+                        "fiber_length": f(mu.getStateVariableValue(s, "fiber_length"))})
+        for q in [0.2, 0.26]:
+            for qd in [-0.3, 0.2]:
+                for (a, u) in [(0.005, 1.0), (0.5, 0.2), (1.0, 0.7)]:
+                    for lceN in ([None] if rigid else [0.6, 1.0, 1.3]):
+                        coord.setValue(s, q)
+                        coord.setSpeedValue(s, qd)
+                        if not no_act:
+                            mu.setStateVariableValue(s, "activation", a)
+                        if lceN is not None:
+                            mu.setFiberLength(s, lceN * ofl)
+                        set_excitation(m, s, mu, a if no_act else u)
+                        try:
+                            rec = record_state(m, s, mu)
+                        except Exception as e:  # noqa: BLE001  (recorded, not hidden)
+                            rec = {"error": str(e).splitlines()[0]}
+                        rec.update({"q": f(q), "qdot": f(qd), "set_activation": f(a),
+                                    "set_norm_fiber_length": None if lceN is None else f(lceN),
+                                    "set_excitation": f(a if no_act else u)})
+                        entry["states"].append(rec)
+        out.append(entry)
+    return out
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     arms, arms_sets = arms_section()
     doc = {"opensim_version": osim.GetVersion(), "curves": curves_section(arms_sets),
-           "fixups": fixups_section(), "arms": arms,
+           "fixups": fixups_section(), "arms": arms, "synthetic": synthetic_section(),
            "simtk": {"eps": f(sys.float_info.epsilon),
                      "significant_real": f(math.pow(sys.float_info.epsilon, 0.875))}}
     path = os.path.join(OUT, "millard2012.json")

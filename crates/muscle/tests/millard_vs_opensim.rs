@@ -181,6 +181,74 @@ fn arms_muscle_parameters_after_finalize_match_opensim() {
     }
 }
 
+/// Feeds one recorded OpenSim state into the muscle and compares every recorded output.
+fn check_state(
+    m: &Millard2012Muscle,
+    s: &serde_json::Value,
+    at: &dyn Fn() -> String,
+    worst: &mut Worst,
+) {
+    assert!(
+        s["error"].is_null(),
+        "OpenSim failed on {}: {}",
+        at(),
+        s["error"]
+    );
+    let p = m.parameters();
+    let excitation = num(s, "excitation");
+    let input = MuscleInput {
+        path_length: num(s, "path_length"),
+        lengthening_speed: num(s, "lengthening_speed"),
+        // with ignore_activation_dynamics the control is the activation
+        activation: opt(s, "activation_state").unwrap_or(excitation),
+        fiber_length: opt(s, "fiber_length_state").unwrap_or(f64::NAN),
+        excitation,
+    };
+    let e = m
+        .evaluate(&input)
+        .unwrap_or_else(|e| panic!("{}: {e}", at()));
+    let (l, v, d) = (&e.length, &e.velocity, &e.dynamics);
+    let mut pairs = vec![
+        ("activation", d.activation),
+        ("fiber_length", l.fiber_length),
+        ("pennation_angle", l.pennation_angle),
+        ("tendon_length", l.tendon_length),
+        ("normalized_fiber_velocity", v.norm_fiber_velocity),
+        ("fiber_velocity", v.fiber_velocity),
+        ("tendon_velocity", v.tendon_velocity),
+        (
+            "active_force_length_multiplier",
+            l.active_force_length_multiplier,
+        ),
+        ("passive_force_multiplier", l.passive_force_multiplier),
+        ("force_velocity_multiplier", v.force_velocity_multiplier),
+        ("active_fiber_force", d.active_fiber_force),
+        ("passive_fiber_force", d.passive_fiber_force),
+        ("passive_fiber_elastic_force", d.passive_fiber_elastic_force),
+        ("passive_fiber_damping_force", d.passive_fiber_damping_force),
+        ("fiber_force", d.fiber_force),
+        ("fiber_force_along_tendon", d.fiber_force_along_tendon),
+        ("tendon_force", d.tendon_force),
+        ("actuation", d.tendon_force),
+    ];
+    if !p.ignore_activation_dynamics {
+        pairs.push(("activation_derivative", e.activation_derivative));
+    }
+    if !p.ignore_tendon_compliance {
+        pairs.push(("fiber_length_derivative", e.fiber_length_derivative));
+    }
+    for (key, ours) in pairs {
+        let want = num(s, key);
+        let err = (ours - want).abs();
+        assert!(
+            err <= 1e-10 * want.abs() + 1e-8,
+            "{}: {key} ours {ours} OpenSim {want} (err {err:.3e})",
+            at()
+        );
+        worst.note(key, err, at);
+    }
+}
+
 #[test]
 fn arms_states_match_opensim() {
     let r = reference();
@@ -192,19 +260,7 @@ fn arms_states_match_opensim() {
     let mut n = 0;
     for s in r["arms"]["states"].as_array().unwrap() {
         let name = s["muscle"].as_str().unwrap();
-        assert!(
-            s["error"].is_null(),
-            "OpenSim failed on {name}: {}",
-            s["error"]
-        );
         let m = Millard2012Muscle::new(arms_params(&r, name).unwrap()).unwrap();
-        let input = MuscleInput {
-            path_length: num(s, "path_length"),
-            lengthening_speed: num(s, "lengthening_speed"),
-            activation: num(s, "activation_state"),
-            fiber_length: opt(s, "fiber_length_state").unwrap_or(f64::NAN),
-            excitation: num(s, "excitation"),
-        };
         let at = || {
             format!(
                 "{name} {} a={} lceN={:?} u={}",
@@ -214,51 +270,67 @@ fn arms_states_match_opensim() {
                 s["set_excitation"]
             )
         };
-        let e = m
-            .evaluate(&input)
-            .unwrap_or_else(|e| panic!("{}: {e}", at()));
-        let (l, v, d) = (&e.length, &e.velocity, &e.dynamics);
-        let mut pairs = vec![
-            ("activation", d.activation),
-            ("fiber_length", l.fiber_length),
-            ("pennation_angle", l.pennation_angle),
-            ("tendon_length", l.tendon_length),
-            ("normalized_fiber_velocity", v.norm_fiber_velocity),
-            ("fiber_velocity", v.fiber_velocity),
-            ("tendon_velocity", v.tendon_velocity),
-            (
-                "active_force_length_multiplier",
-                l.active_force_length_multiplier,
-            ),
-            ("passive_force_multiplier", l.passive_force_multiplier),
-            ("force_velocity_multiplier", v.force_velocity_multiplier),
-            ("active_fiber_force", d.active_fiber_force),
-            ("passive_fiber_force", d.passive_fiber_force),
-            ("passive_fiber_elastic_force", d.passive_fiber_elastic_force),
-            ("passive_fiber_damping_force", d.passive_fiber_damping_force),
-            ("fiber_force", d.fiber_force),
-            ("fiber_force_along_tendon", d.fiber_force_along_tendon),
-            ("tendon_force", d.tendon_force),
-            ("actuation", d.tendon_force),
-            ("activation_derivative", e.activation_derivative),
-        ];
-        if !m.parameters().ignore_tendon_compliance {
-            pairs.push(("fiber_length_derivative", e.fiber_length_derivative));
-        }
-        for (key, ours) in pairs {
-            let want = num(s, key);
-            let err = (ours - want).abs();
-            assert!(
-                err <= 1e-10 * want.abs() + 1e-8,
-                "{}: {key} ours {ours} OpenSim {want} (err {err:.3e})",
-                at()
-            );
-            worst.note(key, err, at);
-        }
+        check_state(&m, s, &at, &mut worst);
         n += 1;
     }
     worst.print(&format!("{n} ARMS muscle states (absolute, SI units)"));
     assert!(n >= 200, "expected the full state set, got {n}");
+}
+
+/// One-muscle models of the variants ARMS lacks: classic Hill (β = 0, velocity from the
+/// private inverse FV curve), damped with non-default curves and pennation, rigid tendon with
+/// and without damping, ignore_activation_dynamics. Same tolerances as the ARMS states.
+#[test]
+fn synthetic_variants_match_opensim() {
+    let r = reference();
+    let mut worst = Worst::default();
+    let mut n = 0;
+    let mut n_eq = 0;
+    let mut worst_eq: f64 = 0.0;
+    for v in r["synthetic"].as_array().unwrap() {
+        let name = v["name"].as_str().unwrap();
+        let m =
+            Millard2012Muscle::new(muscle(&v["params"])).unwrap_or_else(|e| panic!("{name}: {e}"));
+        for s in v["states"].as_array().unwrap() {
+            let at = || {
+                format!(
+                    "{name} q={} qdot={} a={} lceN={:?} u={}",
+                    s["q"],
+                    s["qdot"],
+                    s["set_activation"],
+                    s["set_norm_fiber_length"].as_f64(),
+                    s["set_excitation"]
+                )
+            };
+            check_state(&m, s, &at, &mut worst);
+            n += 1;
+        }
+        for c in v["equilibrium"].as_array().unwrap() {
+            let eq = compute_initial_fiber_equilibrium(
+                &m,
+                num(c, "activation_state"),
+                num(c, "path_length"),
+            )
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+            let lce = eq.fiber_length().expect("compliant");
+            let want = num(c, "fiber_length");
+            assert!(
+                (lce - want).abs() <= 1e-9,
+                "{name} equilibrium at L={}: ours {lce} OpenSim {want}",
+                c["path_length"]
+            );
+            worst_eq = worst_eq.max((lce - want).abs());
+            n_eq += 1;
+        }
+    }
+    worst.print(&format!(
+        "{n} synthetic-variant states (absolute, SI units)"
+    ));
+    println!("synthetic equilibrium: {n_eq} cases, worst fiber-length error {worst_eq:.3e} m");
+    assert!(
+        n >= 100 && n_eq >= 18,
+        "expected the full synthetic set, got {n} / {n_eq}"
+    );
 }
 
 #[test]
