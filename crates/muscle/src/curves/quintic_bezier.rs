@@ -265,15 +265,33 @@ impl QuinticBezierSegment {
     }
 
     /// Value and first two derivatives at parameter `u`.
-    fn sample_at_u(&self, u: f64) -> CurveSample {
+    /// Derivatives up to `max_order` (0, 1 or 2) are computed; higher ones are left NaN.
+    #[inline]
+    fn sample_at_u(&self, u: f64, max_order: u8) -> CurveSample {
+        let value = bezier(&self.y, u, 0);
+        if max_order == 0 {
+            return CurveSample {
+                value,
+                d1: f64::NAN,
+                d2: f64::NAN,
+            };
+        }
         let dxdu = bezier(&self.x, u, 1);
         let dydu = bezier(&self.y, u, 1);
+        let d1 = dydu / dxdu;
+        if max_order == 1 {
+            return CurveSample {
+                value,
+                d1,
+                d2: f64::NAN,
+            };
+        }
         let d2xdu2 = bezier(&self.x, u, 2);
         let d2ydu2 = bezier(&self.y, u, 2);
         let inv = 1.0 / dxdu;
         CurveSample {
-            value: bezier(&self.y, u, 0),
-            d1: dydu / dxdu,
+            value,
+            d1,
             d2: (d2ydu2 * inv - dydu / (dxdu * dxdu) * d2xdu2) * inv,
         }
     }
@@ -323,6 +341,12 @@ impl SmoothSegmentedCurve {
 
     /// Value, slope and curvature at `x` (linear extrapolation outside the domain; NaN for NaN).
     pub fn sample(&self, x: f64) -> CurveSample {
+        self.eval(x, 2)
+    }
+
+    /// Evaluation up to derivative order `max_order` (higher orders NaN inside the domain).
+    #[inline]
+    fn eval(&self, x: f64, max_order: u8) -> CurveSample {
         if x < self.x0 {
             return CurveSample {
                 value: self.y0 + self.dydx0 * (x - self.x0),
@@ -350,26 +374,26 @@ impl SmoothSegmentedCurve {
             .iter()
             .find(|s| x >= s.x[0] && x < s.x[5])
             .unwrap_or(&self.segments[n - 1]);
-        seg.sample_at_u(seg.solve_u(x))
+        seg.sample_at_u(seg.solve_u(x), max_order)
     }
 
     /// y(x).
     #[inline]
     pub fn value(&self, x: f64) -> f64 {
-        self.sample(x).value
+        self.eval(x, 0).value
     }
 
     /// (y(x), dy/dx).
     #[inline]
     pub fn value_and_derivative(&self, x: f64) -> (f64, f64) {
-        let s = self.sample(x);
+        let s = self.eval(x, 1);
         (s.value, s.d1)
     }
 
     /// The derivative of order 0, 1 or 2 (OpenSim's `calcDerivative(x, order)`); `None` for
     /// other orders.
     pub fn derivative(&self, x: f64, order: usize) -> Option<f64> {
-        let s = self.sample(x);
+        let s = self.eval(x, order.min(2) as u8);
         match order {
             0 => Some(s.value),
             1 => Some(s.d1),
