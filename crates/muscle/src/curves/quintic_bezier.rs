@@ -59,7 +59,15 @@ struct NaturalCubicSpline {
     y: Vec<f64>,
     /// Second derivatives at the knots.
     m: Vec<f64>,
+    /// Interval lookup: `bins[b]` is the last knot at or before `x[0] + b·(x[n−1] − x[0])/BINS`,
+    /// so finding the interval of t costs one multiplication and a step or two.
+    bins: Vec<usize>,
+    /// `BINS/(x[n−1] − x[0])`.
+    bin_scale: f64,
 }
+
+/// Number of uniform lookup bins of the starting-guess spline.
+const BINS: usize = 128;
 
 impl NaturalCubicSpline {
     /// Knots must be strictly increasing; otherwise the spline degenerates to `None`.
@@ -83,18 +91,45 @@ impl NaturalCubicSpline {
         for i in (1..n - 1).rev() {
             m[i] = d[i] - c[i] * m[i + 1];
         }
-        Some(Self { x, y, m })
+        let bin_scale = BINS as f64 / (x[n - 1] - x[0]);
+        let mut bins = Vec::with_capacity(BINS);
+        let mut k = 0;
+        for b in 0..BINS {
+            let start = x[0] + b as f64 / bin_scale;
+            while k + 1 < n - 1 && x[k + 1] <= start {
+                k += 1;
+            }
+            bins.push(k);
+        }
+        Some(Self {
+            x,
+            y,
+            m,
+            bins,
+            bin_scale,
+        })
+    }
+
+    /// The interval `k ∈ [0, n−2]` with `x[k] ≤ t < x[k+1]` (end intervals extend outward).
+    #[inline]
+    fn interval(&self, t: f64) -> usize {
+        let x = &self.x;
+        let n = x.len();
+        let b = ((t - x[0]) * self.bin_scale).max(0.0) as usize;
+        let mut k = self.bins[b.min(BINS - 1)];
+        // the bin is only a starting point: settle on the exact interval either way
+        while k > 0 && x[k] > t {
+            k -= 1;
+        }
+        while k + 1 < n - 1 && x[k + 1] <= t {
+            k += 1;
+        }
+        k
     }
 
     fn value(&self, t: f64) -> f64 {
         let x = &self.x;
-        let n = x.len();
-        // interval k with x[k] <= t < x[k+1] (end intervals extend outward)
-        let k = match x.partition_point(|&v| v <= t) {
-            0 => 0,
-            p if p >= n => n - 2,
-            p => p - 1,
-        };
+        let k = self.interval(t);
         let h = x[k + 1] - x[k];
         let a = (x[k + 1] - t) / h;
         let b = (t - x[k]) / h;
@@ -153,6 +188,8 @@ impl QuinticBezierSegment {
             x: Vec::new(),
             y: Vec::new(),
             m: Vec::new(),
+            bins: Vec::new(),
+            bin_scale: 0.0,
         });
         Self { x, y, guess }
     }
@@ -430,6 +467,29 @@ mod tests {
         assert_eq!(c.value(2.0), 2.0);
         assert_eq!(c.derivative(-1.0, 2), Some(0.0));
         assert!(c.value(f64::NAN).is_nan());
+    }
+
+    // The binned interval lookup must agree exactly with a binary search.
+    #[test]
+    fn spline_interval_lookup_is_exact() {
+        let seg = QuinticBezierSegment::corner("t", 0.0, 0.0, 0.0, 1.0, 1.0, 3.0, 0.7).unwrap();
+        let sp = &seg.guess;
+        let n = sp.x.len();
+        let mut ts: Vec<f64> = sp.x.clone();
+        ts.extend((0..=1000).map(|i| i as f64 / 1000.0));
+        ts.extend(
+            sp.x.iter()
+                .map(|v| v - 1e-17)
+                .chain(sp.x.iter().map(|v| v + 1e-17)),
+        );
+        for t in ts {
+            let want = match sp.x.partition_point(|&v| v <= t) {
+                0 => 0,
+                p if p >= n => n - 2,
+                p => p - 1,
+            };
+            assert_eq!(sp.interval(t), want, "t = {t}");
+        }
     }
 
     #[test]
