@@ -55,7 +55,8 @@ impl Equilibrium {
 }
 
 /// Solves the static equilibrium for activation state `activation` (clamped to
-/// `[a_min, 1]`, as OpenSim's `getActivation`) and path length `path_length` (m).
+/// `[a_min, 1]`, as OpenSim's `getActivation`; with `ignore_activation_dynamics` pass the
+/// control) and path length `path_length` (m).
 ///
 /// Errors with [`EquilibriumError::NotConverged`] when the iteration cap is reached with the
 /// fibre above its minimum length; the caller names the muscle.

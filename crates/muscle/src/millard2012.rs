@@ -483,10 +483,15 @@ impl Millard2012Muscle {
         self.clamp_fiber_length(self.params.default_fiber_length)
     }
 
-    /// `max(lᶜᴱ, l_min)`.
+    /// `max(lᶜᴱ, l_min)`; a NaN length stays NaN (as `std::max` in OpenSim), so a corrupt state
+    /// shows up instead of being replaced by l_min.
     #[inline]
     pub fn clamp_fiber_length(&self, fiber_length: f64) -> f64 {
-        fiber_length.max(self.min_fiber_length)
+        if fiber_length < self.min_fiber_length {
+            self.min_fiber_length
+        } else {
+            fiber_length
+        }
     }
 
     /// Activation used in force computations: `clamp(a, a_min, 1)`.
