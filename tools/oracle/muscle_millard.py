@@ -19,8 +19,10 @@ Writes tests/reference/muscle/millard2012.json with three sections:
              * states: activation state, fiber-length state and excitation set explicitly at two
                postures (with coordinate speeds), realized to Acceleration: path length and
                lengthening speed (the inputs a Rust test feeds), and fiber length, pennation,
-               tendon length, normalized fiber velocity, forces, actuation and the state
-               derivatives (getStateVariableDerivativeValue).
+               tendon length, normalized fiber velocity, forces, actuation, the state
+               derivatives (getStateVariableDerivativeValue) and
+               calcInextensibleTendonActiveFiberForce(s, a) for a = 1 and 0.3 (the static-
+               optimization capacity).
 
   synthetic  one-muscle models built here (ground, a slider body, a straight two-point path of
              length q): classic Hill (beta = 0), damped with non-default curves, rigid tendon
@@ -326,6 +328,9 @@ def record_state(model, s, mu):
         "activation_derivative": None if no_act else f(mu.getStateVariableDerivativeValue(s, "activation")),
         "fiber_length_derivative": None if rigid else f(mu.getStateVariableDerivativeValue(s, "fiber_length")),
     }
+    # static-optimization capacity (rigid-tendon active force along the tendon; trap 19)
+    for a in (1.0, 0.3):
+        out["inextensible_tendon_active_fiber_force_a%g" % a] = f(mu.calcInextensibleTendonActiveFiberForce(s, a))
     return out
 
 

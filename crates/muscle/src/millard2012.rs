@@ -807,6 +807,55 @@ impl Millard2012Muscle {
         fiber_stiffness * cos_phi + fiber_force * dcos
     }
 
+    /// OpenSim's `calcActiveFiberForceAlongTendon(a, lᶜᴱ, l̇ᶜᴱ)`:
+    /// `F_iso·clamp(a)·fal(lᶜᴱ/l_opt)·fv(l̇ᶜᴱ/(l_opt v_max))·cos φ` (N), 0 at or below l_min.
+    ///
+    /// Faithful to a quirk of OpenSim 4.6: φ is computed from the *normalized* fibre length
+    /// (`calcPennationAngle(lceN)`), so it is nearly 0 for pennated muscles
+    /// (sin φ = l_opt sin φ_opt / l̃ᶜᴱ instead of / lᶜᴱ).
+    pub fn active_fiber_force_along_tendon(
+        &self,
+        activation: f64,
+        fiber_length: f64,
+        fiber_velocity: f64,
+    ) -> f64 {
+        if fiber_length <= self.min_fiber_length {
+            return 0.0;
+        }
+        let p = &self.params;
+        let ca = self.clamp_activation(activation);
+        let lce_n = fiber_length / p.optimal_fiber_length;
+        let dlce_n = fiber_velocity / (p.optimal_fiber_length * p.max_contraction_velocity);
+        let fal = self.fal.value(lce_n);
+        let fv = self.fv.value(dlce_n);
+        // sic: OpenSim passes the normalized length here
+        let phi = self.pennation.pennation_angle(lce_n);
+        p.max_isometric_force * (ca * fal * fv) * phi.cos()
+    }
+
+    /// OpenSim's `calcInextensibleTendonActiveFiberForce(s, a)`, the active force capacity that
+    /// static optimization uses (trap 19): the tendon held at its slack length,
+    /// `lᶜᴱ = lᶜᴱ(L, l_s)`, `l̇ᶜᴱ = L̇ cos φ`, then
+    /// [`Self::active_fiber_force_along_tendon`] (N).
+    pub fn inextensible_tendon_active_fiber_force(
+        &self,
+        activation: f64,
+        path_length: f64,
+        lengthening_speed: f64,
+    ) -> f64 {
+        let lce = self
+            .pennation
+            .fiber_length(path_length, self.params.tendon_slack_length);
+        let phi = self.pennation.pennation_angle(lce);
+        let dlce = self
+            .pennation
+            .fiber_velocity(phi.cos(), lengthening_speed, 0.0);
+        if dlce.is_nan() {
+            return 0.0;
+        }
+        self.active_fiber_force_along_tendon(activation, lce, dlce)
+    }
+
     /// One full evaluation: length, velocity and force levels plus the state derivatives.
     /// (A caller whose muscle is disabled or whose actuation is overridden sets the derivatives
     /// to 0, as OpenSim does.)

@@ -237,6 +237,15 @@ fn check_state(
     if !p.ignore_tendon_compliance {
         pairs.push(("fiber_length_derivative", e.fiber_length_derivative));
     }
+    for (key, a) in [
+        ("inextensible_tendon_active_fiber_force_a1", 1.0),
+        ("inextensible_tendon_active_fiber_force_a0.3", 0.3),
+    ] {
+        pairs.push((
+            key,
+            m.inextensible_tendon_active_fiber_force(a, input.path_length, input.lengthening_speed),
+        ));
+    }
     for (key, ours) in pairs {
         let want = num(s, key);
         let err = (ours - want).abs();
