@@ -55,3 +55,15 @@ pub use pennation::FixedWidthPennation;
 
 /// SimTK's `SignificantReal` = ε^(7/8) ≈ 2.0e-14.
 pub const SIGNIFICANT_REAL: f64 = 2.0097183471152322e-14;
+
+#[cfg(test)]
+mod tests {
+    // The design needs an immutable, shareable model: muscles must be Send + Sync.
+    #[test]
+    fn muscle_is_send_and_sync() {
+        fn check<T: Send + Sync>() {}
+        check::<crate::Millard2012Muscle>();
+        check::<crate::MuscleError>();
+        check::<crate::EquilibriumError>();
+    }
+}
