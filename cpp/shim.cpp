@@ -46,7 +46,11 @@ struct SimbodySystem::Impl {
     // and flat scratch arrays the custom force fills for it (no allocation per evaluation).
     // Mutable: written through const references, one thread at a time (System is not Sync).
     mutable ForceCallback* active_force = nullptr;
-    mutable std::vector<double> f_q, f_u, f_x, f_v, f_body, f_mob;
+    mutable std::vector<double> f_q, f_u, f_x, f_v, f_body, f_mob, f_z, f_zdot;
+    // Auxiliary (Z) states owned by the Rust force: how many, and where the force subsystem's
+    // Z block starts (set when the custom force allocates them in realizeTopology).
+    std::size_t num_z = 0;
+    mutable int z_start = 0;
 };
 SimbodySystem::SimbodySystem(std::unique_ptr<Impl> i) : impl(std::move(i)) {}
 SimbodySystem::~SimbodySystem() = default;
@@ -190,9 +194,16 @@ public:
 
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<Vec3>&, SimTK::Vector& mobilityForces) const override {
-        ForceCallback* cb = sys_->active_force;
-        if (cb == nullptr) return;
         const SimbodySystem::Impl& S = *sys_;
+        ForceCallback* cb = S.active_force;
+        if (cb == nullptr) {
+            // No Rust force: auxiliary states stay constant.
+            if (S.num_z > 0) {
+                SimTK::Vector& zdot = S.forces.updZDot(s);
+                for (std::size_t i = 0; i < S.num_z; ++i) zdot[S.z_start + static_cast<int>(i)] = 0;
+            }
+            return;
+        }
         const int nb = S.matter.getNumBodies();
         const int nq = s.getNQ(), nu = s.getNU();
         S.f_q.resize(nq);
@@ -201,6 +212,13 @@ public:
         S.f_v.resize(6 * static_cast<std::size_t>(nb - 1));
         S.f_body.assign(6 * static_cast<std::size_t>(nb - 1), 0.0);
         S.f_mob.assign(nu, 0.0);
+        const int nz = static_cast<int>(S.num_z);
+        S.f_z.resize(nz);
+        S.f_zdot.assign(nz, 0.0);
+        if (nz > 0) {
+            const SimTK::Vector& z = S.forces.getZ(s);
+            for (int i = 0; i < nz; ++i) S.f_z[i] = z[S.z_start + i];
+        }
         for (int i = 0; i < nq; ++i) S.f_q[i] = s.getQ()[i];
         for (int i = 0; i < nu; ++i) S.f_u[i] = s.getU()[i];
         for (int b = 1; b < nb; ++b) {
@@ -218,12 +236,19 @@ public:
                                        CS(S.f_u.data(), S.f_u.size()),
                                        CS(S.f_x.data(), S.f_x.size()),
                                        CS(S.f_v.data(), S.f_v.size()),
+                                       CS(S.f_z.data(), S.f_z.size()),
                                        MS(S.f_body.data(), S.f_body.size()),
-                                       MS(S.f_mob.data(), S.f_mob.size()));
+                                       MS(S.f_mob.data(), S.f_mob.size()),
+                                       MS(S.f_zdot.data(), S.f_zdot.size()));
         if (!ok) {
             // The Rust side recorded the error; poison the forces so nothing silently goes on.
             std::fill(S.f_body.begin(), S.f_body.end(), SimTK::NaN);
             std::fill(S.f_mob.begin(), S.f_mob.end(), SimTK::NaN);
+            std::fill(S.f_zdot.begin(), S.f_zdot.end(), SimTK::NaN);
+        }
+        if (nz > 0) {
+            SimTK::Vector& zdot = S.forces.updZDot(s);
+            for (int i = 0; i < nz; ++i) zdot[S.z_start + i] = S.f_zdot[i];
         }
         for (int b = 1; b < nb; ++b) {
             const double* f = &S.f_body[6 * (b - 1)];
@@ -234,6 +259,13 @@ public:
 
     Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
     bool dependsOnlyOnPositions() const override { return false; }
+
+    // Allocates the auxiliary states (initially 0) in the force subsystem.
+    void realizeTopology(SimTK::State& s) const override {
+        if (sys_->num_z == 0) return;
+        const SimTK::Vector init(static_cast<int>(sys_->num_z), 0.0);
+        sys_->z_start = static_cast<int>(sys_->forces.allocateZ(s, init));
+    }
 
 private:
     const SimbodySystem::Impl* sys_;
@@ -645,6 +677,44 @@ void constraint_forces(const SimbodySystem& sys, const SimbodyState& st, std::si
 }
 
 // ---- forward dynamics -----------------------------------------------------------------------
+
+void system_set_num_auxiliary(SimbodySystem& sys, std::size_t nz) {
+    need(!sys.impl->finalized, "auxiliary states must be declared before finalizing");
+    sys.impl->num_z = nz;
+}
+
+std::size_t system_num_auxiliary(const SimbodySystem& sys) { return sys.impl->num_z; }
+
+// The Rust force's block of the state's Z (indices are the force subsystem's, offset into the
+// global Z by the subsystem's start).
+static int z_global_start(const SimbodySystem::Impl& S, const SimTK::State& s) {
+    return static_cast<int>(s.getZStart(S.forces.getMySubsystemIndex())) + S.z_start;
+}
+
+void state_get_z(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    need_len(out.size(), S.num_z, "z buffer");
+    const SimTK::State& s = st.impl->state;
+    const int z0 = z_global_start(S, s);
+    for (std::size_t i = 0; i < S.num_z; ++i) out[i] = s.getZ()[z0 + static_cast<int>(i)];
+}
+
+void state_set_z(const SimbodySystem& sys, SimbodyState& st, rust::Slice<const double> z) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    need_len(z.size(), S.num_z, "z");
+    SimTK::State& s = st.impl->state;
+    const int z0 = z_global_start(S, s);
+    SimTK::Vector& d = s.updZ();
+    for (std::size_t i = 0; i < S.num_z; ++i) d[z0 + static_cast<int>(i)] = z[i];
+}
+
+void state_get_zdot(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    need_len(out.size(), S.num_z, "zdot buffer");
+    const SimTK::State& s = at_stage(st.impl->state, SimTK::Stage::Acceleration, "zdot");
+    const int z0 = z_global_start(S, s);
+    for (std::size_t i = 0; i < S.num_z; ++i) out[i] = s.getZDot()[z0 + static_cast<int>(i)];
+}
 
 void realize_with_force(const SimbodySystem& sys, SimbodyState& st, std::int32_t stage,
                         ForceCallback& cb) {

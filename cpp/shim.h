@@ -188,7 +188,19 @@ void constraint_forces(const SimbodySystem& sys, const SimbodyState& st, std::si
 // one thread at a time (the Rust System is Send, not Sync). The callback receives t, q, u, the
 // body transforms (12 per non-ground body) and spatial velocities (6 per non-ground body) and
 // fills body forces (6 per non-ground body: torque, force; Ground frame; about the body origin)
-// and mobility forces (nu), both zeroed before the call.
+// and mobility forces (nu), both zeroed before the call; it also receives the auxiliary states
+// z and fills their derivatives zdot (see system_set_num_auxiliary).
+
+// Auxiliary (Z) states owned by the Rust force: `nz` of them, allocated (initially 0) in the
+// force subsystem by the custom force's realizeTopology; their derivatives come from the same
+// callback (`z` in, `zdot` out, zdot zeroed before the call; 0 when no callback is active).
+// Must be called before system_finalize.
+void system_set_num_auxiliary(SimbodySystem& sys, std::size_t nz);
+std::size_t system_num_auxiliary(const SimbodySystem& sys);
+void state_get_z(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out);
+void state_set_z(const SimbodySystem& sys, SimbodyState& st, rust::Slice<const double> z);
+// ż of the auxiliary states. Needs Stage::Acceleration.
+void state_get_zdot(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out);
 
 // Drops every cached result at Stage::Dynamics and above, then realizes `stage` with `cb`
 // active (so forces are always recomputed by this callback).

@@ -586,3 +586,73 @@ fn minimum_step_and_overflow() {
         }
     }
 }
+
+/// Auxiliary states integrate with q and u under Simbody's error control: a first-order
+/// activation-like state ż₀ = (e − z₀)/τ with e = 1, τ = 0.04 s (exact z₀ = 1 − e^{−t/τ}) and
+/// ż₁ = q (the running integral of a slider's position, whose closed form follows from the
+/// damped oscillator) next to the spring-damper slider. At accuracy 1e-10 every row must match the closed form to 1e-8 (relative error control,
+/// ~100 steps).
+#[test]
+fn auxiliary_states_integrate_with_the_multibody_state() {
+    let sys = System::build_with_auxiliary(
+        &MultibodyDescription {
+            gravity: [0.0, -G, 0.0],
+            bodies: vec![body(
+                "s",
+                2.0,
+                [0.0; 3],
+                [0.1, 0.1, 0.1, 0.0, 0.0, 0.0],
+                BodyRef::Ground,
+                Mobilizer::Slider,
+            )],
+            constraints: vec![],
+        },
+        2,
+    )
+    .expect("system builds");
+    assert_eq!(sys.num_auxiliary(), 2);
+    let (m, k, c, x0, xi, vi, tau) = (2.0, 50.0, 2.0, 0.1, 0.4, -0.3, 0.04);
+    let mut model =
+        |input: &ForceInput<'_>, out: &mut ForceOutput<'_>| -> Result<(), SimbodyError> {
+            assert_eq!(input.z.len(), 2);
+            out.mobility_forces[0] += -k * (input.q[0] - x0) - c * input.u[0];
+            out.zdot[0] = (1.0 - input.z[0]) / tau;
+            out.zdot[1] = input.q[0];
+            Ok(())
+        };
+    let mut st = sys.default_state().unwrap();
+    let mut z = [f64::NAN; 2];
+    sys.z(&st, &mut z).unwrap();
+    assert_eq!(z, [0.0, 0.0], "auxiliary states start at 0");
+    st.set_q(&[xi]).unwrap();
+    st.set_u(&[vi]).unwrap();
+    sys.set_z(&mut st, &[0.0, 0.0]).unwrap();
+    sys.realize_with_force(&mut st, Stage::Acceleration, &mut model)
+        .unwrap();
+    let mut zdot = [0.0; 2];
+    sys.zdot(&st, &mut zdot).unwrap();
+    assert_eq!(zdot, [1.0 / tau, xi]);
+
+    let traj = simulate(
+        &sys,
+        &mut st,
+        &settings(IntegratorMethod::RungeKuttaMerson, 1e-10),
+        1.0,
+        &mut model,
+    )
+    .expect("integrates");
+    // ∫₀ᵗ x dt for x = x₀ + e^{−ζω₀t}(A cos ω_d t + B sin ω_d t): from m ẍ + c ẋ + k (x − x₀) = 0,
+    // ∫ (x − x₀) = −(m (ẋ − ẋ(0)) + c (x − x(0))) / k.
+    let (mut wz0, mut wz1): (f64, f64) = (0.0, 0.0);
+    for r in &traj.rows {
+        let (x, v) = damped(m, k, c, x0, xi, vi, r.time);
+        let integral = x0 * r.time - (m * (v - vi) + c * (x - xi)) / k;
+        wz0 = wz0.max((r.z[0] - (1.0 - (-r.time / tau).exp())).abs());
+        wz1 = wz1.max((r.z[1] - integral).abs());
+    }
+    println!(
+        "{} rows: worst |dz0| {wz0:.3e}, |dz1| {wz1:.3e}",
+        traj.rows.len()
+    );
+    assert!(wz0 <= 1e-8 && wz1 <= 1e-8, "dz0 {wz0}, dz1 {wz1}");
+}

@@ -18,8 +18,8 @@ pub(crate) mod ffi {
 
         /// A Rust force model borrowed for one realize/integrate call (see `force.rs`).
         type ForceCallback<'a>;
-        /// Fills `body_forces` (6 per non-ground body) and `mobility_forces` (nu), both zeroed
-        /// by the caller; false when the force model failed or panicked (its message is kept in
+        /// Fills `body_forces` (6 per non-ground body), `mobility_forces` (nu) and `zdot`
+        /// (auxiliary-state derivatives), all zeroed by the caller; false when the force model failed or panicked (its message is kept in
         /// `cb`).
         #[allow(clippy::too_many_arguments)]
         fn force_callback(
@@ -29,8 +29,10 @@ pub(crate) mod ffi {
             u: &[f64],
             transforms: &[f64],
             velocities: &[f64],
+            z: &[f64],
             body_forces: &mut [f64],
             mobility_forces: &mut [f64],
+            zdot: &mut [f64],
         ) -> bool;
     }
 
@@ -167,6 +169,11 @@ pub(crate) mod ffi {
         ) -> Result<()>;
         fn mass_matrix(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
 
+        fn system_set_num_auxiliary(sys: Pin<&mut SimbodySystem>, nz: usize) -> Result<()>;
+        fn system_num_auxiliary(sys: &SimbodySystem) -> usize;
+        fn state_get_z(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        fn state_set_z(sys: &SimbodySystem, st: Pin<&mut SimbodyState>, z: &[f64]) -> Result<()>;
+        fn state_get_zdot(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
         fn realize_with_force(
             sys: &SimbodySystem,
             st: Pin<&mut SimbodyState>,

@@ -13,8 +13,11 @@
 //! call that was running returns that recorded error as `Err`, taking precedence over whatever
 //! Simbody then reported.
 //!
-//! Muscle states: Simbody auxiliary (Z) states are not wired yet; a caller that needs
-//! activation / fibre-length states owns them in Rust for now (see the integrator docs).
+//! Muscle states (activation, fibre length) are Simbody auxiliary (Z) states: the custom force
+//! allocates [`System::num_auxiliary`] of them in its `realizeTopology` and the same callback
+//! that computes the loads returns their derivatives ([`ForceOutput::zdot`]), so Simbody's
+//! error-controlled integrators treat z exactly like q and u (OpenSim does the same with its
+//! muscles' state variables). No custom `Subsystem` or `Measure` is needed.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -39,6 +42,9 @@ pub struct ForceInput<'a> {
     /// Spatial velocity of every body, 6 numbers each (ω in rad/s, then the body origin's
     /// velocity in m/s, both in Ground), as [`System::body_velocities`].
     pub velocities: &'a [f64],
+    /// The auxiliary states z (muscle activations, fibre lengths, ...; units the model's),
+    /// length [`System::num_auxiliary`]; empty when the system has none.
+    pub z: &'a [f64],
 }
 
 /// Where a [`ForceModel`] writes its loads. Both arrays are zero on entry; the model adds to
@@ -51,6 +57,9 @@ pub struct ForceOutput<'a> {
     pub body_forces: &'a mut [f64],
     /// Generalized force on every mobility (N·m for rotations, N for translations), length nu.
     pub mobility_forces: &'a mut [f64],
+    /// Time derivatives ż of the auxiliary states (length [`System::num_auxiliary`]), which
+    /// Simbody's integrator integrates under its error control together with q and u.
+    pub zdot: &'a mut [f64],
 }
 
 /// A force computed in Rust (muscles, passive and coordinate forces, actuators).
@@ -156,8 +165,10 @@ pub(crate) fn force_callback(
     u: &[f64],
     transforms: &[f64],
     velocities: &[f64],
+    z: &[f64],
     body_forces: &mut [f64],
     mobility_forces: &mut [f64],
+    zdot: &mut [f64],
 ) -> bool {
     cb.calls += 1;
     if cb.error.is_some() {
@@ -169,12 +180,14 @@ pub(crate) fn force_callback(
         u,
         transforms,
         velocities,
+        z,
     };
     let model = &mut *cb.model;
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let mut out = ForceOutput {
             body_forces: &mut *body_forces,
             mobility_forces: &mut *mobility_forces,
+            zdot: &mut *zdot,
         };
         model.calc_force(&input, &mut out)
     }));
@@ -187,7 +200,7 @@ pub(crate) fn force_callback(
             {
                 return true;
             }
-            format!("force model produced a non-finite force at t = {t} s")
+            format!("force model produced a non-finite force or state derivative at t = {t} s")
         }
         Ok(Err(e)) => format!("force model failed at t = {t} s: {}", e.message),
         Err(p) => format!("force model panicked at t = {t} s: {}", panic_message(&*p)),
@@ -214,6 +227,31 @@ impl System {
         finish(r, cb)
     }
 
+    /// Number of auxiliary (Z) states the Rust force owns (declared in the description).
+    pub fn num_auxiliary(&self) -> usize {
+        ffi::system_num_auxiliary(self.ffi())
+    }
+
+    /// Copies the auxiliary states z of `st` into `out` (length [`System::num_auxiliary`]).
+    pub fn z(&self, st: &State, out: &mut [f64]) -> Result<(), SimbodyError> {
+        self.check_owner(st)?;
+        ffi::state_get_z(self.ffi(), st.ffi(), out).context("z")
+    }
+
+    /// Sets the auxiliary states z of `st` (length [`System::num_auxiliary`]); invalidates
+    /// Stage::Dynamics and later.
+    pub fn set_z(&self, st: &mut State, z: &[f64]) -> Result<(), SimbodyError> {
+        self.check_owner(st)?;
+        ffi::state_set_z(self.ffi(), st.ffi_mut(), z).context("set z")
+    }
+
+    /// ż of the auxiliary states (length [`System::num_auxiliary`]); needs
+    /// Stage::Acceleration.
+    pub fn zdot(&self, st: &State, out: &mut [f64]) -> Result<(), SimbodyError> {
+        self.check_owner(st)?;
+        ffi::state_get_zdot(self.ffi(), st.ffi(), out).context("zdot")
+    }
+
     /// Kinetic energy and potential energy (J) of `st`, `[kinetic, potential]`. The potential
     /// energy is gravity's (m g·h of each body's mass centre, h along −gravity from Ground's
     /// origin); Rust forces contribute 0. Needs Stage::Dynamics.
@@ -236,34 +274,32 @@ impl State {
 mod tests {
     use super::*;
 
+    /// One evaluation on a one-body, one-mobility system at time `t`.
+    fn call(cb: &mut ForceCallback<'_>, t: f64) -> bool {
+        let (mut bf, mut mf) = ([0.0; 6], [0.0; 1]);
+        force_callback(
+            cb,
+            t,
+            &[0.0],
+            &[0.0],
+            &[0.0; 12],
+            &[0.0; 6],
+            &[],
+            &mut bf,
+            &mut mf,
+            &mut [],
+        )
+    }
+
     #[test]
     fn panics_and_errors_are_recorded_not_unwound() {
         let mut panicky = |_: &ForceInput<'_>,
                            _: &mut ForceOutput<'_>|
          -> Result<(), SimbodyError> { panic!("boom") };
         let mut cb = ForceCallback::new(&mut panicky);
-        let (mut bf, mut mf) = ([0.0; 6], [0.0; 1]);
-        assert!(!force_callback(
-            &mut cb,
-            0.5,
-            &[0.0],
-            &[0.0],
-            &[0.0; 12],
-            &[0.0; 6],
-            &mut bf,
-            &mut mf
-        ));
+        assert!(!call(&mut cb, 0.5));
         // Once failed, it stays failed without calling the model again.
-        assert!(!force_callback(
-            &mut cb,
-            0.6,
-            &[0.0],
-            &[0.0],
-            &[0.0; 12],
-            &[0.0; 6],
-            &mut bf,
-            &mut mf
-        ));
+        assert!(!call(&mut cb, 0.6));
         assert_eq!(cb.calls(), 2);
         let e = cb.into_error().expect("recorded");
         assert!(
@@ -277,16 +313,12 @@ mod tests {
             Ok(())
         };
         let mut cb = ForceCallback::new(&mut nan);
-        assert!(!force_callback(
-            &mut cb,
-            1.0,
-            &[0.0],
-            &[0.0],
-            &[0.0; 12],
-            &[0.0; 6],
-            &mut bf,
-            &mut mf
-        ));
+        assert!(!call(&mut cb, 1.0));
         assert!(cb.into_error().unwrap().message.contains("non-finite"));
+
+        let mut fine = NoForce;
+        let mut cb = ForceCallback::new(&mut fine);
+        assert!(call(&mut cb, 1.0));
+        assert!(cb.into_error().is_none());
     }
 }

@@ -9,9 +9,8 @@
 //! steps. [`IntegratorSettings::manager`] and [`IntegratorSettings::forward_tool`] reproduce
 //! those; [`simulate`] reproduces the Manager's loop.
 //!
-//! Muscle states are not Simbody Z states yet: a simulation with activation / fibre-length
-//! states must integrate them in Rust (outside Simbody's error control) until the bridge
-//! allocates Z in the custom force's `realizeTopology`.
+//! Auxiliary (Z) states of the Rust force ([`System::build_with_auxiliary`]) are integrated with
+//! q and u under the same error control.
 
 use cxx::UniquePtr;
 
@@ -353,6 +352,8 @@ pub struct TrajectoryRow {
     pub q: Vec<f64>,
     /// Generalized speeds (rad/s, m/s).
     pub u: Vec<f64>,
+    /// Auxiliary states of the Rust force (empty when there are none).
+    pub z: Vec<f64>,
 }
 
 /// The output of [`simulate`]: the initial state and every accepted step, in time order.
@@ -389,18 +390,21 @@ pub fn simulate(
     };
     let mut integ = Integrator::new(system, &settings)?;
     integ.initialize(st, force)?;
-    let (nq, nu) = (system.nq(), system.nu());
+    let (nq, nu, nz) = (system.nq(), system.nu(), system.num_auxiliary());
     let mut rows = vec![];
     let mut record = |integ: &Integrator<'_>, st: &mut State| -> Result<(), SimbodyError> {
         integ.state(st)?;
         let mut q = vec![0.0; nq];
         let mut u = vec![0.0; nu];
+        let mut z = vec![0.0; nz];
         st.q(&mut q)?;
         st.u(&mut u)?;
+        system.z(st, &mut z)?;
         rows.push(TrajectoryRow {
             time: st.time(),
             q,
             u,
+            z,
         });
         Ok(())
     };

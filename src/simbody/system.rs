@@ -236,6 +236,16 @@ impl System {
     /// non-finite numbers, FunctionBased data of the wrong size) or any exception Simbody throws
     /// while constructing, with the body or constraint name in the message.
     pub fn build(desc: &MultibodyDescription) -> Result<System, SimbodyError> {
+        System::build_with_auxiliary(desc, 0)
+    }
+
+    /// As [`System::build`], with `num_auxiliary` auxiliary (Z) states owned by the Rust force
+    /// (muscle activations, fibre lengths; initially 0), whose derivatives the force model
+    /// returns (see `ForceOutput::zdot`).
+    pub fn build_with_auxiliary(
+        desc: &MultibodyDescription,
+        num_auxiliary: usize,
+    ) -> Result<System, SimbodyError> {
         let nb = desc.bodies.len();
         let mobod = |r: BodyRef, what: &str| -> Result<usize, SimbodyError> {
             match r {
@@ -423,6 +433,7 @@ impl System {
         }
 
         // 4. Topology and default state.
+        ffi::system_set_num_auxiliary(raw.pin_mut(), num_auxiliary).context("auxiliary states")?;
         ffi::system_finalize(raw.pin_mut()).context("realizing the topology")?;
         let sys = raw.as_ref().expect("just created");
         let nq = ffi::system_nq(sys).context("nq")?;
