@@ -58,7 +58,12 @@ fn check(
             got.d2
         );
         worst.note("value (abs)", e0, || format!("{label} x={x}"));
-        worst.note("value (rel)", e0 / y.abs().max(1e-300), || {
+        // relative errors only where the reference is not ~0
+        let rel = |e: f64, r: f64| if r.abs() > 1e-6 { e / r.abs() } else { 0.0 };
+        worst.note("value (rel, |y|>1e-6)", rel(e0, y), || {
+            format!("{label} x={x}")
+        });
+        worst.note("d1 (rel, |d1|>1e-6)", rel(e1, d1), || {
             format!("{label} x={x}")
         });
         worst.note("d1 (abs)", e1, || format!("{label} x={x}"));
