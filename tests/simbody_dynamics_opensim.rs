@@ -4,13 +4,14 @@
 //! The same double pendulum is built through the bridge, OpenSim's two forces are implemented
 //! here in Rust as one [`ForceModel`] (SpringGeneralizedForce τ = −k (q₂ − rest) − c q̇₂ as a
 //! mobility force; PrescribedForce: constant ground-frame force at a point of b2 as a body
-//! force), and [`simulate`] integrates with the run's method and accuracy. Same system, same
+//! force; in one run also an ActivationCoordinateActuator whose activation is an auxiliary
+//! state of the bridge, ȧ = (e − a)/τ, τ_q = a·F_opt), and [`simulate`] integrates with the run's method and accuracy. Same system, same
 //! forces to the last bit, same integrator ⇒ the same accepted steps: the test requires the
 //! same number of rows, the same times (to 1e-12 s) and q, u within 1e-10 (a few ulps of
 //! roundoff in force summation order may be amplified by the error-controlled step sequence
 //! but must not change it); it prints the measured worst differences. Measured with Simbody
 //! 3.7 / OpenSim 4.6: identical steps (same accepted and attempted counts) and bit-identical
-//! times, q and u in all four runs.
+//! times, q, u (and activation) in all five runs.
 
 use handsim::simbody::{
     add_point_force, body_xyz_rotation, simulate, BodyDescription, BodyRef, ForceInput, ForceModel,
@@ -38,8 +39,10 @@ fn frame(translation: &Value, orientation: &Value) -> Transform {
     }
 }
 
-/// OpenSim's SpringGeneralizedForce on one coordinate plus a PrescribedForce on one body.
+/// OpenSim's SpringGeneralizedForce on one coordinate plus a PrescribedForce on one body, and
+/// optionally an ActivationCoordinateActuator (activation = auxiliary state 0).
 struct OpenSimForces {
+    actuator: Option<Actuator>,
     spring_u: usize,
     spring_q: usize,
     stiffness: f64,
@@ -48,6 +51,15 @@ struct OpenSimForces {
     pushed_body: usize,
     force: [f64; 3],
     point: [f64; 3],
+}
+
+/// ActivationCoordinateActuator with a constant excitation e: ȧ = (e − a)/τ, τ_q = a·F_opt.
+#[derive(Clone, Copy)]
+struct Actuator {
+    u: usize,
+    optimal_force: f64,
+    time_constant: f64,
+    excitation: f64,
 }
 
 impl ForceModel for OpenSimForces {
@@ -68,6 +80,11 @@ impl ForceModel for OpenSimForces {
             self.force,
             out.body_forces,
         );
+        if let Some(a) = self.actuator {
+            let activation = input.z[0];
+            out.mobility_forces[a.u] += activation * a.optimal_force;
+            out.zdot[0] = (a.excitation - activation) / a.time_constant;
+        }
         Ok(())
     }
 }
@@ -115,12 +132,21 @@ fn double_pendulum_matches_opensim_manager() {
         });
     }
     let sys = System::build(&desc).expect("builds");
+    let sys_z = System::build_with_auxiliary(&desc, 1).expect("builds");
     // One Pin per body, bodies in coordinate order: q index = u index = body index.
     let coord = |name: &str| coordinates.iter().position(|c| c == name).unwrap();
     let spring = &model["spring"];
     let pushed = &model["prescribed_force"];
     let sc = coord(spring["coordinate"].as_str().unwrap());
+    let act = &model["actuator"];
+    let actuator = Actuator {
+        u: coord(act["coordinate"].as_str().unwrap()),
+        optimal_force: act["optimal_force"].as_f64().unwrap(),
+        time_constant: act["activation_time_constant"].as_f64().unwrap(),
+        excitation: act["excitation"].as_f64().unwrap(),
+    };
     let mut forces = OpenSimForces {
+        actuator: None,
         spring_q: sc,
         spring_u: sc,
         stiffness: spring["stiffness"].as_f64().unwrap(),
@@ -133,8 +159,11 @@ fn double_pendulum_matches_opensim_manager() {
     let final_time = data["final_time"].as_f64().unwrap();
 
     let runs = data["runs"].as_object().unwrap();
-    assert_eq!(runs.len(), 4);
+    assert_eq!(runs.len(), 5);
     for (name, run) in runs {
+        let actuated = run["actuated"].as_bool().unwrap();
+        let sys = if actuated { &sys_z } else { &sys };
+        forces.actuator = actuated.then_some(actuator);
         let method = match run["method"].as_str().unwrap() {
             "RungeKuttaMerson" => IntegratorMethod::RungeKuttaMerson,
             "RungeKuttaFeldberg" => IntegratorMethod::RungeKuttaFeldberg,
@@ -155,22 +184,31 @@ fn double_pendulum_matches_opensim_manager() {
         }
         st.set_q(&q0).unwrap();
         st.set_u(&u0).unwrap();
-        let traj = simulate(&sys, &mut st, &settings, final_time, &mut forces).expect("integrates");
+        if actuated {
+            sys.set_z(&mut st, &[act["default_activation"].as_f64().unwrap()])
+                .unwrap();
+        }
+        let traj = simulate(sys, &mut st, &settings, final_time, &mut forces).expect("integrates");
 
         let times = nums(&run["time"]);
         let want_q: Vec<Vec<f64>> = run["q"].as_array().unwrap().iter().map(nums).collect();
         let want_u: Vec<Vec<f64>> = run["u"].as_array().unwrap().iter().map(nums).collect();
-        let (mut dt, mut dq, mut du): (f64, f64, f64) = (0.0, 0.0, 0.0);
+        let want_z: Vec<Vec<f64>> = run["z"].as_array().unwrap().iter().map(nums).collect();
+        let (mut dt, mut dq, mut du, mut dz): (f64, f64, f64, f64) = (0.0, 0.0, 0.0, 0.0);
         for (r, row) in traj.rows.iter().enumerate().take(times.len()) {
             dt = dt.max((row.time - times[r]).abs());
             for i in 0..sys.nq() {
                 dq = dq.max((row.q[i] - want_q[r][i]).abs());
                 du = du.max((row.u[i] - want_u[r][i]).abs());
             }
+            assert_eq!(row.z.len(), want_z[r].len());
+            for (a, b) in row.z.iter().zip(&want_z[r]) {
+                dz = dz.max((a - b).abs());
+            }
         }
         println!(
             "{name}: handsim {} rows ({} steps taken / {} attempted), OpenSim {} rows ({} / {}); \
-             worst |dt| {dt:.3e} s, |dq| {dq:.3e} rad, |du| {du:.3e} rad/s",
+             worst |dt| {dt:.3e} s, |dq| {dq:.3e} rad, |du| {du:.3e} rad/s, |dz| {dz:.3e}",
             traj.rows.len(),
             traj.stats.steps_taken,
             traj.stats.steps_attempted,

@@ -18,6 +18,9 @@ tolerance = accuracy/10, no min/max step, no step limit):
   rkm_1e-3   RungeKuttaMerson, Manager default accuracy (1e-3, not set explicitly)
   rkf_1e-5   RungeKuttaFeldberg 1e-5
   see2_1e-4  SemiExplicitEuler2 1e-4 (a 1st/2nd-order method: ~500 steps)
+  rkm_1e-5_activation  RungeKuttaMerson 1e-5 with an ActivationCoordinateActuator on q1
+             (excitation from a PrescribedController): its activation is a Z state, recorded
+             as "z" (the Rust side makes it a bridge auxiliary state)
 
 The JSON also holds the model description, so the Rust test builds the same system and
 implements the same two forces itself.
@@ -52,11 +55,17 @@ PRESCRIBED = {"body": "b2", "force": [1.5, 0.5, -0.8], "point": [0.05, -0.3, 0.0
 INITIAL = {"q1": (0.8, 0.5), "q2": (-0.4, 0.0)}  # value (rad), speed (rad/s)
 FINAL_TIME = 1.0
 LOG = None
+# An ActivationCoordinateActuator on q1 driven by a PrescribedController with a constant
+# excitation: one auxiliary (Z) state a, da/dt = (e - a)/tau, generalized force a * optimal_force.
+ACTUATOR = {"coordinate": "q1", "optimal_force": 2.0, "activation_time_constant": 0.05,
+            "default_activation": 0.2, "excitation": 0.7}
+# name, method, accuracy, with the actuator
 RUNS = [
-    ("rkm_1e-5", "RungeKuttaMerson", 1e-5),
-    ("rkm_1e-3", "RungeKuttaMerson", None),
-    ("rkf_1e-5", "RungeKuttaFeldberg", 1e-5),
-    ("see2_1e-4", "SemiExplicitEuler2", 1e-4),
+    ("rkm_1e-5", "RungeKuttaMerson", 1e-5, False),
+    ("rkm_1e-3", "RungeKuttaMerson", None, False),
+    ("rkf_1e-5", "RungeKuttaFeldberg", 1e-5, False),
+    ("see2_1e-4", "SemiExplicitEuler2", 1e-4, False),
+    ("rkm_1e-5_activation", "RungeKuttaMerson", 1e-5, True),
 ]
 
 
@@ -90,7 +99,7 @@ def model_xml():
             '</Model></OpenSimDocument>' % (vec(GRAVITY), bodies, "".join(joints)))
 
 
-def build(path):
+def build(path, actuated):
     model = osim.Model(path)
     spring = osim.SpringGeneralizedForce(SPRING["coordinate"])
     spring.setName("spring")
@@ -105,11 +114,24 @@ def build(path):
     pf.setForceFunctions(osim.Constant(f[0]), osim.Constant(f[1]), osim.Constant(f[2]))
     pf.setPointFunctions(osim.Constant(p[0]), osim.Constant(p[1]), osim.Constant(p[2]))
     model.addForce(pf)
+    if actuated:
+        act = osim.ActivationCoordinateActuator()
+        act.setName("act")
+        act.set_coordinate(ACTUATOR["coordinate"])
+        act.setOptimalForce(ACTUATOR["optimal_force"])
+        act.set_activation_time_constant(ACTUATOR["activation_time_constant"])
+        act.set_default_activation(ACTUATOR["default_activation"])
+        model.addForce(act)
+        controller = osim.PrescribedController()
+        controller.setName("controller")
+        controller.addActuator(act)
+        controller.prescribeControlForActuator("act", osim.Constant(ACTUATOR["excitation"]))
+        model.addController(controller)
     model.finalizeConnections()
     return model
 
 
-def run(model, method, accuracy):
+def run(model, method, accuracy, actuated):
     state = model.initSystem()
     coords = model.getCoordinateSet()
     for name, (value, speed) in INITIAL.items():
@@ -131,7 +153,8 @@ def run(model, method, accuracy):
          for r in range(len(times))]
     u = [[cols["/jointset/%s/%s/speed" % (j[0], j[5])][r] for j in JOINTS]
          for r in range(len(times))]
-    assert labels and len(labels) == 2 * len(names), labels
+    z = [[cols["/forceset/act/activation"][r]] if actuated else [] for r in range(len(times))]
+    assert labels and len(labels) == 2 * len(names) + (1 if actuated else 0), labels
     assert times[-1] == FINAL_TIME, times[-1]
     # Manager::integrate logs its integrator's counters (the Python binding of getIntegrator
     # returns an unusable handle); read them from the log sink.
@@ -152,6 +175,8 @@ def run(model, method, accuracy):
         "time": times,
         "q": q,
         "u": u,
+        "z": z,
+        "actuated": actuated,
         "final_q": [final.getQ().get(i) for i in range(final.getNQ())],
     }
 
@@ -165,8 +190,8 @@ def main():
         with open(path, "w") as fh:
             fh.write(model_xml())
         runs = {}
-        for name, method, accuracy in RUNS:
-            runs[name] = run(build(path), method, accuracy)
+        for name, method, accuracy, actuated in RUNS:
+            runs[name] = run(build(path, actuated), method, accuracy, actuated)
     out = {
         "opensim_version": osim.__version__,
         "description": __doc__.strip().splitlines()[0],
@@ -181,6 +206,7 @@ def main():
                         "coordinate": j[5]} for j in JOINTS],
             "spring": SPRING,
             "prescribed_force": PRESCRIBED,
+            "actuator": ACTUATOR,
             "initial": {k: {"value": v[0], "speed": v[1]} for k, v in INITIAL.items()},
         },
         "runs": runs,
