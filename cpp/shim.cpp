@@ -51,6 +51,9 @@ struct SimbodySystem::Impl {
     // Z block starts (set when the custom force allocates them in realizeTopology).
     std::size_t num_z = 0;
     mutable int z_start = 0;
+    // True while the Rust callback runs: a force model that realizes a state of this same
+    // system from inside its callback would re-enter it (aliasing its `&mut`); refused.
+    mutable bool in_callback = false;
 };
 SimbodySystem::SimbodySystem(std::unique_ptr<Impl> i) : impl(std::move(i)) {}
 SimbodySystem::~SimbodySystem() = default;
@@ -204,6 +207,9 @@ public:
             }
             return;
         }
+        // Before touching the scratch arrays, which the running callback is reading.
+        need(!S.in_callback,
+             "a force model realized a state of its own system from inside its callback");
         const int nb = S.matter.getNumBodies();
         const int nq = s.getNQ(), nu = s.getNU();
         S.f_q.resize(nq);
@@ -232,6 +238,7 @@ public:
         }
         using CS = rust::Slice<const double>;
         using MS = rust::Slice<double>;
+        S.in_callback = true;
         const bool ok = force_callback(*cb, s.getTime(), CS(S.f_q.data(), S.f_q.size()),
                                        CS(S.f_u.data(), S.f_u.size()),
                                        CS(S.f_x.data(), S.f_x.size()),
@@ -240,6 +247,7 @@ public:
                                        MS(S.f_body.data(), S.f_body.size()),
                                        MS(S.f_mob.data(), S.f_mob.size()),
                                        MS(S.f_zdot.data(), S.f_zdot.size()));
+        S.in_callback = false;
         if (!ok) {
             // The Rust side recorded the error; poison the forces so nothing silently goes on.
             std::fill(S.f_body.begin(), S.f_body.end(), SimTK::NaN);

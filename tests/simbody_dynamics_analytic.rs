@@ -656,3 +656,36 @@ fn auxiliary_states_integrate_with_the_multibody_state() {
     );
     assert!(wz0 <= 1e-8 && wz1 <= 1e-8, "dz0 {wz0}, dz1 {wz1}");
 }
+
+/// A force model that realizes another state of its own system from inside its callback would
+/// re-enter itself; the bridge refuses that with an `Err` to the inner call instead.
+#[test]
+fn reentrant_force_evaluation_is_refused() {
+    let sys = system(
+        [0.0, -G, 0.0],
+        vec![body(
+            "s",
+            1.0,
+            [0.0; 3],
+            [0.1, 0.1, 0.1, 0.0, 0.0, 0.0],
+            BodyRef::Ground,
+            Mobilizer::Slider,
+        )],
+    );
+    let mut other = sys.default_state().unwrap();
+    let mut inner_error = None;
+    let mut model = |_: &ForceInput<'_>, _: &mut ForceOutput<'_>| -> Result<(), SimbodyError> {
+        other.set_u(&[1.0]).unwrap();
+        inner_error = sys.realize(&mut other, Stage::Dynamics).err();
+        Ok(())
+    };
+    let mut st = sys.default_state().unwrap();
+    sys.realize_with_force(&mut st, Stage::Acceleration, &mut model)
+        .unwrap();
+    let e = inner_error.expect("inner realize refused");
+    assert!(
+        e.message.contains("from inside its callback"),
+        "{}",
+        e.message
+    );
+}
