@@ -11,11 +11,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
-fn models_dir() -> PathBuf {
-    std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/models")))
-}
+use handsim_testdata::shared_models_dir as models_dir;
 
 fn bench(label: &str, path: PathBuf) {
     if !path.is_file() {

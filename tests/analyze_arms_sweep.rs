@@ -38,19 +38,7 @@ fn reference_dir() -> PathBuf {
 }
 
 fn arms_model() -> Option<PathBuf> {
-    let dir = std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/models")));
-    let p = dir.join("arms/Hand_Wrist_Model_for_development.osim");
-    if p.is_file() {
-        Some(p)
-    } else {
-        eprintln!(
-            "SKIPPED: ARMS model not found at {} (set HANDSIM_SHARED_MODELS)",
-            p.display()
-        );
-        None
-    }
+    handsim_testdata::shared_model("arms/Hand_Wrist_Model_for_development.osim")
 }
 
 struct Sto {

@@ -18,17 +18,7 @@ fn dir() -> PathBuf {
 }
 
 fn arms() -> Option<handsim::osim::Model> {
-    let models = std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/models")));
-    let p = models.join("arms/Hand_Wrist_Model_for_development.osim");
-    if !p.is_file() {
-        eprintln!(
-            "SKIPPED: ARMS model not found at {} (set HANDSIM_SHARED_MODELS)",
-            p.display()
-        );
-        return None;
-    }
+    let p = handsim_testdata::shared_model("arms/Hand_Wrist_Model_for_development.osim")?;
     Some(handsim::osim::read(&p, &Default::default()).unwrap().model)
 }
 

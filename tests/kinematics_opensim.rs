@@ -50,11 +50,7 @@ const SPEED_TOL: f64 = 1e-6;
 const MA_ABS_TOL: f64 = 1e-5;
 const MA_REL_TOL: f64 = 1e-3;
 
-fn models_dir() -> std::path::PathBuf {
-    std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(Into::into)
-        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/models").into())
-}
+use handsim_testdata::shared_models_dir as models_dir;
 
 /// A model and the map from the oracle's numbering to ours.
 struct Case {

@@ -84,13 +84,8 @@ fn hot_calls_do_not_allocate_after_warm_up() {
         env!("CARGO_MANIFEST_DIR"),
         "/models/finger/finger.osim"
     )));
-    let shared = std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(std::path::PathBuf::from)
-        .unwrap_or_else(|| concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/models").into());
-    let arms = shared.join("arms/Hand_Wrist_Model_for_development.osim");
-    if arms.exists() {
+    if let Some(arms) = handsim_testdata::shared_model("arms/Hand_Wrist_Model_for_development.osim")
+    {
         check(&arms);
-    } else {
-        eprintln!("SKIPPED (ARMS part): {} not found", arms.display());
     }
 }

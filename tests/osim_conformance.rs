@@ -41,12 +41,7 @@ fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-fn shared_models() -> PathBuf {
-    match std::env::var_os("HANDSIM_SHARED_MODELS") {
-        Some(p) => PathBuf::from(p),
-        None => repo().join("../shared/models"),
-    }
-}
+use handsim_testdata::shared_models_dir as shared_models;
 
 fn load_json(path: &Path) -> Value {
     let text = std::fs::read_to_string(path)

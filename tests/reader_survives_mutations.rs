@@ -8,20 +8,7 @@ use std::path::PathBuf;
 
 use handsim_osim::{read_str, ReadOptions};
 
-fn shared_models() -> Option<PathBuf> {
-    let dir = std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/models")));
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "SKIPPED (shared models): not found at {} (set HANDSIM_SHARED_MODELS); only our own model is mutated",
-            dir.display()
-        );
-        None
-    }
-}
+use handsim_testdata::shared_models;
 
 /// Models to mutate: ours always, the shared ones when present.
 fn sources() -> Vec<(String, String)> {

@@ -6,23 +6,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn shared_models() -> Option<PathBuf> {
-    let dir = std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/models"
-            ))
-        });
-    if dir.join("arms").is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "SKIPPED: shared models not found at {} (set HANDSIM_SHARED_MODELS)",
-            dir.display()
-        );
-        None
-    }
+    handsim_testdata::shared_model("arms/Hand_Wrist_Model_for_development.osim")?;
+    handsim_testdata::shared_models()
 }
 
 fn reference() -> PathBuf {

@@ -2,28 +2,9 @@
 //!
 //! Expected counts are OpenSim 4.6's (see `crates/osim/tests/opensim_counts.py`); exact.
 
-use std::path::PathBuf;
 use std::process::Command;
 
-fn shared_models() -> Option<PathBuf> {
-    let dir = std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/models"
-            ))
-        });
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "SKIPPED: shared models not found at {} (set HANDSIM_SHARED_MODELS)",
-            dir.display()
-        );
-        None
-    }
-}
+use handsim_testdata::shared_models;
 
 #[test]
 fn inspect_json_on_arms() {

@@ -18,16 +18,12 @@
 //! The models are found through `HANDSIM_SHARED_MODELS` (default `<repo>/../shared/models`); a
 //! missing model prints a loud SKIPPED line.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use handsim_osim::xml::{self, Element, Pos};
 use handsim_osim::{read, Model, ReadOptions};
 
-fn shared_models() -> PathBuf {
-    std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models"))
-}
+use handsim_testdata::shared_models_dir as shared_models;
 
 fn write_xml(el: &Element, out: &mut String) {
     fn esc(s: &str, attr: bool) -> String {

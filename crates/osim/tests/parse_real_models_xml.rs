@@ -1,23 +1,6 @@
 //! The XML layer parses every shared model (this guards the `::` tag trap and position tracking).
 
-use std::path::PathBuf;
-
-fn shared_models() -> Option<PathBuf> {
-    let dir = std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models")
-        });
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "SKIPPED: shared models not found at {} (set HANDSIM_SHARED_MODELS)",
-            dir.display()
-        );
-        None
-    }
-}
+use handsim_testdata::shared_models;
 
 #[test]
 fn every_shared_model_parses_as_xml() {

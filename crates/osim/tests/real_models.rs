@@ -5,29 +5,10 @@
 //! are exact (tolerance 0): a count is either right or wrong.
 
 use std::collections::BTreeMap;
-use std::path::PathBuf;
 
 use handsim_osim::{read, ForceKind, JointKind, Model, MotionType, PathPointKind, ReadOptions};
 
-fn shared_models() -> Option<PathBuf> {
-    let dir = std::env::var_os("HANDSIM_SHARED_MODELS")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            PathBuf::from(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/../../../shared/models"
-            ))
-        });
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "SKIPPED: shared models not found at {} (set HANDSIM_SHARED_MODELS)",
-            dir.display()
-        );
-        None
-    }
-}
+use handsim_testdata::shared_models;
 
 fn load(rel: &str) -> Option<handsim_osim::ReadReport> {
     let dir = shared_models()?;

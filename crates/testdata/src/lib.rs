@@ -1,0 +1,51 @@
+//! Test support shared by every crate's tests and benchmarks: where the third-party models live
+//! and how a test that needs them skips loudly when they are absent.
+//!
+//! The models (ARMS, MoBL-ARMS, OpenSim's examples) are never copied into the repository; tests
+//! read them in place from `$HANDSIM_SHARED_MODELS`, by default `<repo>/../shared/models`.
+#![warn(missing_docs)]
+
+use std::path::PathBuf;
+
+/// The repository root.
+pub fn repo_root() -> PathBuf {
+    PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+}
+
+/// The folder of third-party models: `$HANDSIM_SHARED_MODELS`, or `<repo>/../shared/models`.
+/// It may not exist; see [`shared_models`].
+pub fn shared_models_dir() -> PathBuf {
+    std::env::var_os("HANDSIM_SHARED_MODELS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo_root().join("../shared/models"))
+}
+
+/// [`shared_models_dir`] if it exists; otherwise prints a loud `SKIPPED` line and returns `None`,
+/// so a test can `let Some(dir) = shared_models() else { return };`.
+pub fn shared_models() -> Option<PathBuf> {
+    let dir = shared_models_dir();
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!(
+            "SKIPPED: shared models not found at {} (set HANDSIM_SHARED_MODELS)",
+            dir.display()
+        );
+        None
+    }
+}
+
+/// One shared model file, e.g. `shared_model("arms/Hand_Wrist_Model_for_development.osim")`, if
+/// it exists; otherwise prints a loud `SKIPPED` line and returns `None`.
+pub fn shared_model(relative: &str) -> Option<PathBuf> {
+    let path = shared_models_dir().join(relative);
+    if path.is_file() {
+        Some(path)
+    } else {
+        eprintln!(
+            "SKIPPED: shared model {} not found (set HANDSIM_SHARED_MODELS)",
+            path.display()
+        );
+        None
+    }
+}
