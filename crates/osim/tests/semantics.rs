@@ -335,3 +335,31 @@ fn misspelt_property_gets_a_warning() {
     // Nothing else in this document is unread.
     assert_eq!(r.warnings.len(), 1, "{:?}", r.warnings);
 }
+
+/// 3.x files carry properties OpenSim no longer reads (Thelen `Vmax`, old Millard
+/// `FmaxTendonStrain`); OpenSim ignores them, so they are a warning, not an unsupported component.
+#[test]
+fn capitalized_unknown_property_is_a_warning_not_an_unsupported_component() {
+    let text = r#"<OpenSimDocument Version="40000"><Model name="m">
+  <BodySet name="bodyset"><objects>
+    <Body name="b"><mass>1</mass><Vmax>10</Vmax></Body>
+  </objects></BodySet>
+</Model></OpenSimDocument>"#;
+    let opts = ReadOptions {
+        check_files: false,
+        ..ReadOptions::default()
+    };
+    let report =
+        read_str(text, "t.osim", &opts).expect("an unknown leaf property must not fail the read");
+    assert!(report.unsupported.is_empty());
+    let w = report
+        .warnings
+        .iter()
+        .find(|w| w.message.contains("<Vmax>"))
+        .expect("a warning naming <Vmax>");
+    assert_eq!(w.pos.map(|p| p.line), Some(3), "{w:?}");
+    // An object-like child (children of its own) is still an unsupported component.
+    let text = text.replace("<Vmax>10</Vmax>", "<FooGeometry><x>1</x></FooGeometry>");
+    let e = read_str(&text, "t.osim", &opts).unwrap_err();
+    assert!(e.to_string().contains("FooGeometry"), "{e}");
+}

@@ -420,6 +420,18 @@ const IGNORED_PROPERTIES: &[&str] = &[
 ];
 
 /// Capitalized property names (legacy spellings) that are properties, not objects.
+/// Whether a child element is a component (an object) rather than a property: OpenSim object
+/// tags are capitalized type names and carry a `name` or children of their own. A capitalized
+/// leaf without a name (`<Vmax>10</Vmax>`, `<FmaxTendonStrain>0.033</FmaxTendonStrain>` in 3.x
+/// files) is a property, which OpenSim ignores when unknown: handsim warns instead of failing.
+fn object_like(c: &Node) -> bool {
+    c.tag()
+        .chars()
+        .next()
+        .is_some_and(|ch| ch.is_ascii_uppercase())
+        && (c.children().next().is_some() || !c.name().is_empty())
+}
+
 const LEGACY_CAPITALIZED: &[&str] = &[
     "FmaxTendonStrain",
     "FmaxMuscleStrain",
@@ -584,8 +596,7 @@ impl<'a> Reader<'a> {
         self.typed.push(node.clone());
         for c in node.children() {
             let tag = c.tag();
-            let object_like = tag.chars().next().is_some_and(|ch| ch.is_ascii_uppercase());
-            if object_like
+            if object_like(&c)
                 && !known.contains(&tag)
                 && !DISPLAY_TAGS.contains(&tag)
                 && !function::is_function_tag(tag)
@@ -602,10 +613,9 @@ impl<'a> Reader<'a> {
         for node in &typed {
             for c in node.children() {
                 let tag = c.tag();
-                let object_like = tag.chars().next().is_some_and(|ch| ch.is_ascii_uppercase());
                 if c.is_seen()
                     || IGNORED_PROPERTIES.contains(&tag)
-                    || (object_like && !LEGACY_CAPITALIZED.contains(&tag))
+                    || (object_like(&c) && !LEGACY_CAPITALIZED.contains(&tag))
                 {
                     continue;
                 }
