@@ -39,6 +39,8 @@ pub enum ForceKind {
     TorqueActuator(TorqueActuator),
     /// `Ligament`.
     Ligament(Box<Ligament>),
+    /// `PathActuator`.
+    PathActuator(Box<PathActuator>),
     /// `HuntCrossleyForce`.
     HuntCrossley(ContactForce),
     /// `ElasticFoundationForce`.
@@ -58,6 +60,7 @@ impl ForceKind {
             ForceKind::PointActuator(_) => "PointActuator",
             ForceKind::TorqueActuator(_) => "TorqueActuator",
             ForceKind::Ligament(_) => "Ligament",
+            ForceKind::PathActuator(_) => "PathActuator",
             ForceKind::HuntCrossley(_) => "HuntCrossleyForce",
             ForceKind::ElasticFoundation(_) => "ElasticFoundationForce",
         }
@@ -92,6 +95,7 @@ impl Force {
                 | ForceKind::CoordinateActuator(_)
                 | ForceKind::PointActuator(_)
                 | ForceKind::TorqueActuator(_)
+                | ForceKind::PathActuator(_)
         )
     }
 
@@ -104,10 +108,11 @@ impl Force {
         }
     }
 
-    /// The geometry path, for muscles and ligaments.
+    /// The geometry path, for muscles, ligaments and path actuators.
     pub fn path(&self) -> Option<&GeometryPath> {
         match &self.kind {
             ForceKind::Ligament(l) => Some(&l.path),
+            ForceKind::PathActuator(a) => Some(&a.path),
             _ => self.muscle().map(|m| &m.path),
         }
     }
@@ -227,6 +232,17 @@ pub struct Ligament {
     pub pcsa_force: f64,
     /// `force_length_curve` (normalized length → normalized force).
     pub force_length_curve: Function,
+}
+
+/// `PathActuator`: a tension `T = control·optimal_force` (N) along its path, which pulls the
+/// path's points toward each other; its generalized force on coordinate `q` is `T·r(q)` with the
+/// moment arm `r = −∂L/∂q` (m per rad, or dimensionless for a translational `q`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PathActuator {
+    /// Control gain and bounds (`optimal_force` default 1, controls default −∞/+∞).
+    pub actuator: ActuatorCommon,
+    /// The path (`<GeometryPath name="path">` in 4.5+, unnamed or `geometrypath` before).
+    pub path: GeometryPath,
 }
 
 /// `HuntCrossleyForce` or `ElasticFoundationForce`.

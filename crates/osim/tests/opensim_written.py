@@ -1,6 +1,7 @@
 """Builds a small model with OpenSim 4.6 that uses the element types the shared models lack
 (Ball/Universal/Free joints, Point/Weld constraints, ContactMesh + ElasticFoundationForce,
-HuntCrossleyForce, ExpressionBasedCoordinateForce, actuators, PrescribedController, Marker),
+HuntCrossleyForce, ExpressionBasedCoordinateForce, actuators (including a PathActuator whose
+3-point path wraps over a WrapCylinder), PrescribedController, Marker),
 prints it to `data/opensim_written.osim` and OpenSim's view of it to
 `data/opensim_written.json` (sorted keys, repr floats). `semantics.rs` checks the reader
 against that JSON.
@@ -79,6 +80,23 @@ pa.set_point(osim.Vec3(0, 0.05, 0))
 pa.set_direction(osim.Vec3(0, 0, 2))
 pa.set_force_is_global(True)
 m.addForce(pa)
+cyl = osim.WrapCylinder()
+cyl.setName("cyl")
+cyl.set_radius(0.02)
+cyl.set_length(0.1)
+cyl.set_translation(osim.Vec3(0.1, 0, 0))
+b1.addWrapObject(cyl)
+act = osim.PathActuator()
+act.setName("pact")
+act.setOptimalForce(25.0)
+act.setMinControl(-2.0)
+act.setMaxControl(3.0)
+act.set_appliesForce(False)
+act.addNewPathPoint("pact-P1", m.getGround(), osim.Vec3(0, 1.05, 0))
+act.addNewPathPoint("pact-P2", b1, osim.Vec3(0.15, 0.03, 0))
+act.addNewPathPoint("pact-P3", b2, osim.Vec3(0.02, 0.01, 0))
+act.updGeometryPath().addPathWrap(cyl)
+m.addForce(act)
 ctrl = osim.PrescribedController()
 ctrl.setName("ctrl")
 ctrl.addActuator(ca)
@@ -130,6 +148,20 @@ out = {
         "direction": [osim.PointActuator.safeDownCast(r.getForceSet().get("pa")).get_direction()[i] for i in range(3)],
         "force_is_global": osim.PointActuator.safeDownCast(r.getForceSet().get("pa")).get_force_is_global(),
     },
+    "path_actuator": (lambda a: {
+        "optimal_force": a.getOptimalForce(),
+        "min_control": a.getMinControl(),
+        "max_control": a.getMaxControl(),
+        "applies_force": a.get_appliesForce(),
+        "path_name": a.getGeometryPath().getName(),
+        "points": [{"name": a.getGeometryPath().getPathPointSet().get(i).getName(),
+                    "frame": a.getGeometryPath().getPathPointSet().get(i).getParentFrame().getAbsolutePathString(),
+                    "location": [osim.PathPoint.safeDownCast(a.getGeometryPath().getPathPointSet().get(i)).get_location()[k]
+                                 for k in range(3)]}
+                   for i in range(a.getGeometryPath().getPathPointSet().getSize())],
+        "wraps": [a.getGeometryPath().getWrapSet().get(i).getWrapObject().getName()
+                  for i in range(a.getGeometryPath().getWrapSet().getSize())],
+    })(osim.PathActuator.safeDownCast(r.getForceSet().get("pact"))),
     "coordinate_actuator_optimal_force": osim.CoordinateActuator.safeDownCast(r.getForceSet().get("ca")).getOptimalForce(),
     "controller_actuators": [
         r.getControllerSet().get("ctrl").getSocket("actuators").getConnecteePath(i)

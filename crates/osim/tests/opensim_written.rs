@@ -1,7 +1,8 @@
 //! A model written by OpenSim 4.6 itself (`opensim_written.py` builds it and records OpenSim's
 //! view of it in `data/opensim_written.json`) with the element types the shared models lack:
 //! Ball/Universal/Free joints, Point/Weld constraints, ContactMesh + ElasticFoundationForce,
-//! HuntCrossleyForce, ExpressionBasedCoordinateForce, Coordinate/PointActuator,
+//! HuntCrossleyForce, ExpressionBasedCoordinateForce, Coordinate/Point/PathActuator (a 3-point
+//! path with a WrapCylinder),
 //! PrescribedController and a Marker. Values are compared exactly: both sides parse the same
 //! decimal text.
 
@@ -203,6 +204,49 @@ fn opensim_written_model_matches_opensims_view() {
         Some(ca.actuator.optimal_force),
         want["coordinate_actuator_optimal_force"].as_f64()
     );
+
+    let pact = m.forces.iter().find(|f| f.name == "pact").expect("pact");
+    let w = &want["path_actuator"];
+    assert_eq!(Some(pact.applies_force), w["applies_force"].as_bool());
+    assert!(pact.is_actuator() && !pact.is_muscle());
+    let ForceKind::PathActuator(act) = &pact.kind else {
+        panic!("pact is a {}, not a PathActuator", pact.type_name())
+    };
+    assert_eq!(
+        Some(act.actuator.optimal_force),
+        w["optimal_force"].as_f64()
+    );
+    assert_eq!(Some(act.actuator.min_control), w["min_control"].as_f64());
+    assert_eq!(Some(act.actuator.max_control), w["max_control"].as_f64());
+    assert_eq!(
+        w["path_name"].as_str(),
+        Some("path"),
+        "4.6 writes <GeometryPath name=\"path\">"
+    );
+    assert_eq!(pact.path(), Some(&act.path));
+    let want_points = w["points"].as_array().expect("points");
+    assert_eq!(act.path.points.len(), want_points.len());
+    for (p, wp) in act.path.points.iter().zip(want_points) {
+        assert_eq!(p.name, wp["name"].as_str().unwrap_or(""));
+        assert_eq!(m.frame_path(p.frame), wp["frame"].as_str().unwrap_or(""));
+        let PathPointKind::Fixed { location } = &p.kind else {
+            panic!("{} is a {}", p.name, p.kind.type_name())
+        };
+        assert_eq!(location.to_vec(), nums(&wp["location"]), "{}", p.name);
+    }
+    let wraps: Vec<&str> = act
+        .path
+        .wraps
+        .iter()
+        .map(|pw| m.wrap_objects[pw.wrap_object].name.as_str())
+        .collect();
+    let want_wraps: Vec<&str> = w["wraps"]
+        .as_array()
+        .expect("wraps")
+        .iter()
+        .filter_map(Value::as_str)
+        .collect();
+    assert_eq!(wraps, want_wraps);
 
     let ctrl = &m.controllers[0];
     let paths: Vec<String> = ctrl

@@ -10,7 +10,7 @@ use crate::node::{Node, Res};
 
 const FORCE_TYPES: &str = "Millard2012EquilibriumMuscle, Thelen2003Muscle, CoordinateLimitForce, \
 FunctionBasedBushingForce, ExpressionBasedCoordinateForce, CoordinateActuator, PointActuator, TorqueActuator, \
-Ligament, HuntCrossleyForce, ElasticFoundationForce";
+Ligament, PathActuator, HuntCrossleyForce, ElasticFoundationForce";
 
 const MILLARD_KNOWN: &[&str] = &[
     "GeometryPath",
@@ -43,6 +43,7 @@ impl<'a> Reader<'a> {
                     | "PointActuator"
                     | "TorqueActuator"
                     | "Ligament"
+                    | "PathActuator"
                     | "HuntCrossleyForce"
                     | "ElasticFoundationForce"
             );
@@ -236,6 +237,15 @@ impl<'a> Reader<'a> {
                 };
                 self.check_children(f, &["GeometryPath"], "Ligament");
                 ForceKind::Ligament(Box::new(l))
+            }
+            "PathActuator" => {
+                let path_node = self.path_node(f, name)?;
+                let a = PathActuator {
+                    actuator: self.actuator_common(f)?,
+                    path: self.read_geometry_path(&path_node, path)?,
+                };
+                self.check_children(f, &["GeometryPath"], "PathActuator");
+                ForceKind::PathActuator(Box::new(a))
             }
             "HuntCrossleyForce" | "ElasticFoundationForce" => {
                 let c = self.read_contact_force(f)?;

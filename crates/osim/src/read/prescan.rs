@@ -39,6 +39,7 @@ const SETS: &[(&str, &[&str])] = &[
             "PointActuator",
             "TorqueActuator",
             "Ligament",
+            "PathActuator",
             "HuntCrossleyForce",
             "ElasticFoundationForce",
         ],
