@@ -5,7 +5,8 @@
 //!   swapped (CustomJoint with a LinearFunction/SimmSpline spatial transform, SliderJoint,
 //!   PinJoint whose *child* is ground), so all three mobilizers are `Direction::Reverse` with
 //!   swapped frames;
-//! * `branch_order`: a branched tree with bodies listed in non-tree order and one reversed pin.
+//! * `branch_order`: a branched tree with bodies listed in non-tree order and one reversed pin,
+//!   crossed by a Millard muscle and by a 3-point PathActuator.
 //!
 //! Each .osim (printed by OpenSim) is read with the typed reader and built with `Model::build`.
 //! Checked: every body's Simbody position equals OpenSim's `getMobilizedBodyIndex` (exact), the
@@ -15,9 +16,10 @@
 //! (tolerance 1e-12 SI: the same Simbody computes the kinematics from the same frames and
 //! mobilizers; only our evaluation of the joint functions — SimmSpline, LinearFunction — and the
 //! order of a few floating-point operations may differ, so a few ulps of O(1) numbers, far below
-//! any real error such as a wrong reversal, which is O(0.01–1)), and the muscle path's length
-//! (≤ 1e-12 m) and `computeMomentArm` about every coordinate (≤ 1e-12 m or m/m: straight-line
-//! 2-point path, same coupling/unit-tension method as OpenSim's MomentArmSolver).
+//! any real error such as a wrong reversal, which is O(0.01–1)), and each muscle's or
+//! PathActuator's path length (≤ 1e-12 m) and `computeMomentArm` about every coordinate
+//! (≤ 1e-12 m or m/m: unwrapped straight-line paths, same coupling/unit-tension method as
+//! OpenSim's MomentArmSolver).
 
 use std::sync::Arc;
 
@@ -171,7 +173,7 @@ fn check_model(name: &str, tolerated_error: Option<&str>) -> Option<Worst> {
                 });
             }
         }
-        for (muscle, rec) in posture["muscles"].as_object().unwrap() {
+        for (muscle, rec) in posture["paths"].as_object().unwrap() {
             let p = model
                 .path_index(muscle)
                 .unwrap_or_else(|| panic!("{name}: no path {muscle}"));

@@ -23,12 +23,14 @@ Two small models are built with OpenSim's API and printed as .osim documents (ou
       bodies listed: d, c, b, a
       j_c: b -> c (Pin, forward)        j_d: d -> a (Pin, reversed: a is the inboard body)
       j_a: ground -> a (Slider)         j_b: a -> b (CustomJoint, 1 rotation + 1 translation)
-  and a Millard2012EquilibriumMuscle from c to d (across j_c, j_b, j_d).
+  and a Millard2012EquilibriumMuscle from c to d (across j_c, j_b, j_d) and a 3-point
+  PathActuator from a to d (across the reversed j_d only).
 
 For each model at several postures (coordinate values and speeds from a seeded generator,
 `setValue(..., False)`, realize Velocity) it records every body's transform in ground (rotation
 row-major, origin), its velocity in ground (angular, then linear velocity of the body origin),
-and for each muscle its length and `computeMomentArm` about every coordinate. Per model it also
+and for each muscle and PathActuator (`paths`) its length and `computeMomentArm` about every
+coordinate. Per model it also
 records each body's Simbody mobilized-body index (`getMobilizedBodyIndex`), each coordinate's
 (mobilized body, q index within the mobilizer), the coordinates in multibody-tree order (what
 `getCoordinatesInMultibodyTreeOrder` returns: sorted by that pair; the vector itself is not
@@ -188,6 +190,14 @@ def branch_order():
     for j in joints:
         model.addJoint(j)
     add_muscle(model, "m_c_d", c, [0.02, -0.15, 0.0], d, [0.0, 0.08, 0.02])
+    # A PathActuator across the reversed j_d only (a -> d), 3 points (one on a).
+    pa = osim.PathActuator()
+    pa.setName("pa_a_d")
+    pa.set_optimal_force(10.0)
+    pa.addNewPathPoint("pa-P1", a, v3([0.04, 0.02, -0.03]))
+    pa.addNewPathPoint("pa-P2", a, v3([-0.08, -0.02, 0.05]))
+    pa.addNewPathPoint("pa-P3", d, v3([0.03, -0.06, 0.01]))
+    model.addForce(pa)
     ranges = {"q_a": (-0.1, 0.1), "q_b": (-1.0, 1.0), "q_c": (-1.5, 1.5), "q_d": (-1.5, 1.5)}
     return model, ranges
 
@@ -214,6 +224,11 @@ def record(model, ranges, rng):
                   sorted(coords, key=lambda c: (int(c.getBodyIndex()), c.getMobilizerQIndex()))]
     mobilizer_q = {c.getName(): [int(c.getBodyIndex()), c.getMobilizerQIndex()] for c in coords}
     muscles = [model.getMuscles().get(i) for i in range(model.getMuscles().getSize())]
+    actuators = []
+    for i in range(model.getForceSet().getSize()):
+        f = model.getForceSet().get(i)
+        if f.getConcreteClassName() == "PathActuator":
+            actuators.append(osim.PathActuator.safeDownCast(f))
     mobod = {b.getName(): int(b.getMobilizedBodyIndex()) for b in bodies}
     # A joint is reversed when its child body is mobilized before (inboard of) its parent.
     reversed_joints = {}
@@ -242,13 +257,18 @@ def record(model, ranges, rng):
                 "transform": transform_rows(b.getTransformInGround(state)),
                 "velocity": [v.get(0).get(i) for i in range(3)] + [v.get(1).get(i) for i in range(3)],
             }
-        mus = {}
+        paths = {}
         for m in muscles:
-            mus[m.getName()] = {
+            paths[m.getName()] = {
                 "length": m.getGeometryPath().getLength(state),
                 "moment_arms": {c.getName(): m.computeMomentArm(state, c) for c in coords},
             }
-        postures.append({"values": values, "speeds": speeds, "bodies": bod, "muscles": mus})
+        for a in actuators:
+            paths[a.getName()] = {
+                "length": a.getLength(state),
+                "moment_arms": {c.getName(): a.computeMomentArm(state, c) for c in coords},
+            }
+        postures.append({"values": values, "speeds": speeds, "bodies": bod, "paths": paths})
     out = {
         "model": name,
         "osim": os.path.relpath(osim_path, REPO),
