@@ -133,8 +133,10 @@ fn two_joints_with_the_same_child_is_an_error_naming_both() {
 }
 
 #[test]
-fn joint_whose_child_is_ground_is_an_error() {
-    let e = err_text(model(
+fn joint_whose_child_is_ground_is_reversed_not_an_error() {
+    // OpenSim builds such a joint reversed (ground inboard); the OpenSim comparison is
+    // tests/reversed_joints_opensim.rs (`ground_child`).
+    let m = model(
         &[body("a", 1.0)],
         &[joint(
             "PinJoint",
@@ -143,8 +145,9 @@ fn joint_whose_child_is_ground_is_an_error() {
             "/ground",
             Some("q"),
         )],
-    ));
-    assert!(e.contains("'upside'") && e.contains("ground"), "{e}");
+    )
+    .expect("a joint with ground as child builds reversed");
+    assert_eq!(m.coordinates().len(), 1);
 }
 
 #[test]

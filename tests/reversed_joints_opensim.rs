@@ -52,9 +52,8 @@ fn bump(w: &mut (f64, String), err: f64, at: impl FnOnce() -> String) {
     }
 }
 
-/// Checks one model; `None` if `Model::build` refuses it with `tolerated_error` in the message
-/// (a known divergence from OpenSim, reported loudly instead of failing).
-fn check_model(name: &str, tolerated_error: Option<&str>) -> Option<Worst> {
+/// Checks one model against its OpenSim reference.
+fn check_model(name: &str) -> Worst {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/reference/reversed");
     let json_path = format!("{dir}/{name}.json");
     let data: Value = serde_json::from_str(
@@ -68,17 +67,7 @@ fn check_model(name: &str, tolerated_error: Option<&str>) -> Option<Worst> {
     let osim = handsim::osim::read(format!("{dir}/{name}.osim"), &opts)
         .unwrap_or_else(|e| panic!("{name}: reader: {e}"))
         .model;
-    let model = match Model::build(&osim) {
-        Ok(m) => Arc::new(m),
-        Err(e) if tolerated_error.is_some_and(|t| e.to_string().contains(t)) => {
-            eprintln!(
-                "KNOWN GAP (not compared): {name}: Model::build refuses what OpenSim 4.6 builds \
-                 (it reverses the joint): {e}"
-            );
-            return None;
-        }
-        Err(e) => panic!("{name}: build: {e}"),
-    };
+    let model = Arc::new(Model::build(&osim).unwrap_or_else(|e| panic!("{name}: build: {e}")));
 
     // Body order: Simbody body b is mobilized body b + 1 (0 is ground).
     let mobod = data["mobilized_body_index"].as_object().unwrap();
@@ -189,26 +178,18 @@ fn check_model(name: &str, tolerated_error: Option<&str>) -> Option<Worst> {
             }
         }
     }
-    Some(w)
+    w
 }
 
 #[test]
 fn reversed_joints_and_body_order_match_opensim() {
     let mut all = Worst::default();
     // `ground_child`: a PinJoint whose child frame is ground. OpenSim 4.6 reverses it (ground
-    // becomes the inboard body); `Model::build` currently refuses such a joint on purpose
-    // (tests/model_build_errors.rs). Until that changes it is reported, not compared; once
-    // the build accepts it, it is compared like the others.
-    let cases = [
-        ("chain_reversed", None),
-        ("ground_child", Some("child frame is (fixed to) ground")),
-        ("branch_order", None),
-    ];
+    // becomes the inboard body), and so does `Model::build`.
+    let cases = ["chain_reversed", "ground_child", "branch_order"];
     let mut compared = 0;
-    for (name, tolerated) in cases {
-        let Some(w) = check_model(name, tolerated) else {
-            continue;
-        };
+    for name in cases {
+        let w = check_model(name);
         compared += 1;
         for (a, b) in [
             (&mut all.transform, w.transform),
@@ -221,7 +202,11 @@ fn reversed_joints_and_body_order_match_opensim() {
             }
         }
     }
-    assert!(compared >= 2, "only {compared} models compared");
+    assert_eq!(
+        compared,
+        cases.len(),
+        "every model must build and be compared"
+    );
     eprintln!(
         "{compared} models compared; worst |handsim − OpenSim|: transforms {:.3e} ({}), velocities {:.3e} ({}), \
          lengths {:.3e} m ({}), moment arms {:.3e} ({})",

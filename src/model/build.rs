@@ -75,12 +75,8 @@ impl Model {
         let mut gjoints = Vec::with_capacity(osim.joints.len());
         for j in &osim.joints {
             let (p, c) = (graph_index(j.parent), graph_index(j.child));
-            if c == 0 {
-                return Err(joint_err(
-                    &j.name,
-                    "its child frame is (fixed to) ground; ground must be a parent",
-                ));
-            }
+            // A joint whose child is ground is legal: the graph reverses it, as OpenSim's
+            // MultibodyGraphMaker does (tests/reversed_joints_opensim.rs, `ground_child`).
             if p == c {
                 return Err(joint_err(
                     &j.name,
