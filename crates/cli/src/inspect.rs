@@ -195,6 +195,18 @@ pub fn summarize(path: &Path, report: &ReadReport) -> Value {
             }
             v
         }).collect::<Vec<_>>(),
+        "path_actuators": m.forces.iter().filter_map(|f| match &f.kind {
+            ForceKind::PathActuator(a) => Some(json!({
+                "name": f.name,
+                "optimal_force": a.actuator.optimal_force,
+                // The defaults ±∞ are not JSON numbers: serde_json writes them as null.
+                "min_control": a.actuator.min_control,
+                "max_control": a.actuator.max_control,
+                "path_points": a.path.points.len(),
+                "path_wraps": a.path.wraps.len(),
+            })),
+            _ => None,
+        }).collect::<Vec<_>>(),
         "contact_forces": m.forces.iter().filter_map(|f| match &f.kind {
             ForceKind::HuntCrossley(c) | ForceKind::ElasticFoundation(c) => Some(json!({
                 "name": f.name,

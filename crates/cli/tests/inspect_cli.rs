@@ -119,3 +119,41 @@ fn allow_unsupported_skips_and_lists() {
     let human = String::from_utf8_lossy(&text.stdout);
     assert!(human.contains("unsupported (skipped) 1"), "{human}");
 }
+
+/// A PathActuator is counted by type, its path points are in the tally, and it is listed under
+/// the additive `path_actuators` key. Expected values are the inputs of
+/// `tools/oracle/path_actuator.py`, which had OpenSim 4.6 write the file.
+#[test]
+fn inspect_lists_path_actuators() {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/reference/path_actuator/model.osim"
+    );
+    let out = Command::new(env!("CARGO_BIN_EXE_handsim"))
+        .arg("inspect")
+        .arg(file)
+        .arg("--json")
+        .output()
+        .expect("run handsim");
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["schema"], "handsim.inspect/1");
+    assert_eq!(v["counts"]["unsupported"], 0);
+    assert_eq!(v["forces"]["by_type"]["PathActuator"], 2);
+    assert_eq!(v["counts"]["muscles"], 0);
+    assert_eq!(v["path_points"]["PathPoint"], 5);
+    assert_eq!(v["counts"]["path_points"], 5);
+    let pa = v["path_actuators"].as_array().expect("path_actuators");
+    assert_eq!(pa.len(), 2);
+    assert_eq!(pa[0]["name"], "straight");
+    assert_eq!(pa[0]["optimal_force"], 40.0);
+    assert_eq!(pa[0]["path_points"], 3);
+    assert_eq!(pa[1]["name"], "wrapped");
+    assert_eq!(pa[1]["optimal_force"], 1.0);
+    assert!(pa[1]["min_control"].is_null() && pa[1]["max_control"].is_null());
+    assert_eq!(pa[1]["path_wraps"], 1);
+}
