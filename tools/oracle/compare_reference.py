@@ -12,12 +12,16 @@ import sys
 
 NUM = re.compile(r"[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?|inf|nan)", re.I)
 REL = 1e-12
+# Logs OpenSim writes into its working folder (gitignored), not reference data.
+IGNORED = {"opensim.log"}
 
 
 def files(root):
     out = set()
     for d, _, fs in os.walk(root):
         for f in fs:
+            if f in IGNORED:
+                continue
             out.add(os.path.relpath(os.path.join(d, f), root))
     return out
 

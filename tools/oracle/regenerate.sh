@@ -12,14 +12,16 @@ check=0
 expensive=0
 [ "${1:-}" = "--check" ] && check=1
 [ "${1:-}" = "--expensive" ] && expensive=1
+# Folders the scripts write into (compared after regeneration with --check).
+REFERENCE_DIRS="tests/reference crates/osim/tests/data"
 scripts() { grep -v -e '^#' -e '^$' "$1"; }
 if [ $check = 1 ]; then
-  if [ -n "$(git status --porcelain -- tests/reference)" ]; then
-    echo "error: tests/reference has uncommitted changes; commit or clean them before --check" >&2
+  if [ -n "$(git status --porcelain -- $REFERENCE_DIRS)" ]; then
+    echo "error: $REFERENCE_DIRS have uncommitted changes; commit or clean them before --check" >&2
     exit 1
   fi
   snapshot=$(mktemp -d)
-  cp -a tests/reference "$snapshot/"
+  for d in $REFERENCE_DIRS; do mkdir -p "$snapshot/$d" && cp -a "$d/." "$snapshot/$d/"; done
 fi
 run() {
   echo "-- $*"
@@ -38,6 +40,8 @@ if [ $check = 1 ]; then
   while read -r line; do run $line --check-inputs; done < <(scripts tools/oracle/expensive.txt)
 fi
 if [ $check = 1 ]; then
-  "$py" tools/oracle/compare_reference.py "$snapshot/reference" tests/reference
+  for d in $REFERENCE_DIRS; do
+    "$py" tools/oracle/compare_reference.py "$snapshot/$d" "$d"
+  done
   rm -rf "$snapshot"
 fi
