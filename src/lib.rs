@@ -5,6 +5,7 @@
 #![warn(missing_docs)]
 
 pub mod analyses;
+pub mod forces;
 pub mod model;
 pub mod simbody;
 

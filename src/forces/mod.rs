@@ -1,0 +1,27 @@
+//! Force elements of the `ForceSet` as pure models (no Simbody calls): muscles, passive and
+//! coordinate forces, actuators and ligaments. Each model is immutable and `Send + Sync`; the
+//! [`ForceSet`] lists them with the control and auxiliary-state layouts, and forward dynamics
+//! ([`crate::dynamics`]) evaluates them from the system's force callback.
+//!
+//! | concept | module |
+//! |---|---|
+//! | the set, control and state layout | [`force_set`] |
+//! | Millard2012EquilibriumMuscle binding (typed `.osim` → muscle model) | [`muscle`] |
+//! | PathActuator | [`path_actuator`] |
+//! | CoordinateLimitForce | [`coordinate_limit`] |
+//! | FunctionBasedBushingForce | [`bushing`] |
+//! | ExpressionBasedCoordinateForce (Lepton expressions) | [`expression`] |
+//! | CoordinateActuator | [`coordinate_actuator`] |
+//! | Ligament | [`ligament`] |
+
+pub mod bushing;
+pub mod coordinate_actuator;
+pub mod coordinate_limit;
+pub mod expression;
+pub mod force_set;
+pub mod ligament;
+pub mod muscle;
+pub mod path_actuator;
+
+pub use force_set::{ActuatorSlot, ForceSet, ForceSetError, ForceSetOptions};
+pub use muscle::{millard_parameters, MuscleForce};
