@@ -5,6 +5,7 @@
 #![warn(missing_docs)]
 
 pub mod analyses;
+pub mod dynamics;
 pub mod forces;
 pub mod model;
 pub mod simbody;
@@ -12,6 +13,7 @@ pub mod simbody;
 pub use model::{BuildError, Model, State, StateError};
 
 pub use handsim_functions as functions;
+pub use handsim_muscle as muscle;
 pub use handsim_osim as osim;
 
 #[cfg(test)]

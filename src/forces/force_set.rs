@@ -90,10 +90,12 @@ impl ForceSet {
                 message,
             };
             let path_of = || {
-                model.path_index(&f.name).ok_or_else(|| ForceSetError::Invalid {
-                    force: f.name.clone(),
-                    message: "its path was not built".into(),
-                })
+                model
+                    .path_index(&f.name)
+                    .ok_or_else(|| ForceSetError::Invalid {
+                        force: f.name.clone(),
+                        message: "its path was not built".into(),
+                    })
             };
             let control = set.actuators.len();
             match &f.kind {

@@ -1,0 +1,20 @@
+//! Forward dynamics: a [`crate::forces::ForceSet`] applied through the Simbody bridge's one
+//! Rust force, muscle states as auxiliary (Z) states, OpenSim's initialisation and Manager
+//! stepping.
+//!
+//! | concept | module |
+//! |---|---|
+//! | controls (constant, tabulated, closures) | [`controls`] |
+//! | the force callback: paths → muscles → loads and state derivatives | [`model_forces`] |
+//! | the run: initial state, integration, recorded rows, failure diagnosis | [`forward`] |
+
+pub mod controls;
+pub mod forward;
+pub mod model_forces;
+
+pub use controls::{ConstantControls, ControlSource, TabulatedControls};
+pub use forward::{
+    Forward, ForwardError, ForwardOptions, ForwardResult, ForwardRow, ForwardStats, InitialState,
+    MuscleRecord,
+};
+pub use model_forces::{ForceWorkspace, ModelForces};
