@@ -1,0 +1,63 @@
+"""Runs a forward setup file (tests/reference/forward/*.setup.json; schema in
+tools/oracle/README.md, section "forward_*.py") in OpenSim 4.6 and prints one JSON line:
+wall time, CPU time, steps taken/attempted, realizations, states-table rows, simulated time.
+This is the OpenSim half of the forward-simulation speed benchmark (`handsim forward` is the other).
+
+usage: opensim_forward.py SETUP.json [--final-time T] [--accuracy A] [--states OUT.sto]
+
+--final-time / --accuracy override the setup (for short timing pieces); --states writes the
+states table (every internal step) with STOFileAdapter. Run with ${HANDSIM_PYTHON:-python3}
+from the repository root. Model files are found in $HANDSIM_SHARED_MODELS (default ../shared/models).
+"""
+import json
+import os
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "oracle"))
+import forward_common as fc  # noqa: E402
+
+import opensim as osim  # noqa: E402
+
+
+def arg(name, default=None):
+    if name in sys.argv:
+        i = sys.argv.index(name)
+        if i + 1 >= len(sys.argv):
+            raise SystemExit(f"{name} needs a value\n\n{__doc__}")
+        return sys.argv[i + 1]
+    return default
+
+
+def main():
+    pos = [a for i, a in enumerate(sys.argv[1:], 1)
+           if not a.startswith("--") and not sys.argv[i - 1].startswith("--")]
+    if len(pos) != 1:
+        raise SystemExit(__doc__)
+    try:
+        setup = fc.load_setup(pos[0])
+    except (OSError, ValueError, KeyError) as e:
+        raise SystemExit(f"opensim_forward.py: bad setup: {e}")
+    if not os.path.exists(fc.model_path(setup)):
+        raise SystemExit(f"SKIPPED: {fc.model_path(setup)} not found (set HANDSIM_SHARED_MODELS)")
+    if arg("--accuracy") is not None:
+        setup["accuracy"] = float(arg("--accuracy"))
+    tf = arg("--final-time")
+    with tempfile.TemporaryDirectory() as tmp:
+        log = fc.LogCounters(os.path.join(tmp, "opensim.log"))
+        _, manager, _, info = fc.run(setup, None if tf is None else float(tf), log)
+        table = manager.getStatesTable()
+        info["rows"] = table.getNumRows()
+        if arg("--states"):
+            osim.STOFileAdapter.write(table, arg("--states"))
+    info["setup"] = os.path.relpath(os.path.abspath(pos[0]))
+    info["accuracy"] = setup["accuracy"]
+    info["integrator"] = setup["integrator"]
+    info["tool"] = "opensim " + osim.GetVersion()
+    if info.get("steps_taken") and info["wall_time_s"] > 0:
+        info["steps_per_wall_s"] = info["steps_taken"] / info["wall_time_s"]
+    print(json.dumps(info, sort_keys=True))
+
+
+if __name__ == "__main__":
+    main()
