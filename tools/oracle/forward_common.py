@@ -302,3 +302,27 @@ def check_inputs(script, summary_path, outputs):
     if gen["script"] != script:
         bad.append(f"made by {gen['script']}, expected {script}")
     return bad
+
+
+def state_setter(model, base_state):
+    """A function (labels, values, time) -> State that restores a states-table row exactly.
+
+    Model.setStateVariableValue (and StatesTrajectory.createFromStatesTable) go through
+    Coordinate.setValue, which refuses to change a locked coordinate (warning only) and leaves the
+    old value; so the locks are lifted in the copy while the row is written, then restored."""
+    coords = model.getCoordinateSet()
+    locked = [coords.get(i) for i in range(coords.getSize())
+              if coords.get(i).getLocked(base_state)]
+
+    def restore(labels, values, t):
+        s = osim.State(base_state)
+        for c in locked:
+            c.setLocked(s, False)
+        for lab, v in zip(labels, values):
+            model.setStateVariableValue(s, lab, v)
+        for c in locked:
+            c.setLocked(s, True)
+        s.setTime(t)
+        return s
+
+    return restore
