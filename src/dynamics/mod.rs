@@ -7,10 +7,14 @@
 //! | controls (constant, tabulated, closures) | [`controls`] |
 //! | the force callback: paths → muscles → loads and state derivatives | [`model_forces`] |
 //! | the run: initial state, integration, recorded rows, failure diagnosis | [`forward`] |
+//! | setups as data (`handsim-forward-setup-1` JSON) | [`setup`] |
+//! | OpenSim-readable tables of a run (states, forces) | [`report`] |
 
 pub mod controls;
 pub mod forward;
 pub mod model_forces;
+pub mod report;
+pub mod setup;
 
 pub use controls::{ConstantControls, ControlSource, TabulatedControls};
 pub use forward::{
@@ -18,3 +22,4 @@ pub use forward::{
     MuscleRecord,
 };
 pub use model_forces::{ForceWorkspace, ModelForces};
+pub use setup::{ForwardSetup, PreparedRun, SetupError, SETUP_SCHEMA};

@@ -6,6 +6,8 @@
 //!
 //! * `handsim analyze --model M --coordinates MOT --out DIR [...]` — OpenSim AnalyzeTool
 //!   MuscleAnalysis lengths/moment arms and BodyKinematics positions (see [`analyze`]).
+//! * `handsim forward (--setup S.json | --model M ...) --out DIR` — forward dynamics, OpenSim's
+//!   Manager semantics (see [`forward`]).
 //! * `handsim bench paths --model M [--repeat N] [--threads T] [--compare-opensim]` — path
 //!   evaluation speed, and the ratio to OpenSim (see [`mod@bench`]).
 //!
@@ -14,6 +16,7 @@
 
 mod analyze;
 mod bench;
+mod forward;
 mod inspect;
 
 use std::path::PathBuf;
@@ -49,6 +52,9 @@ enum Command {
     /// OpenSim AnalyzeTool on a coordinates file: MuscleAnalysis Length and MomentArm files,
     /// BodyKinematics positions, in OpenSim's file layout.
     Analyze(analyze::Args),
+    /// Forward dynamics (muscles, passive forces, locks, prescribed motion) from a setup file
+    /// or flags; writes states.sto, forces.sto and summary.json.
+    Forward(forward::Args),
     /// Benchmarks against OpenSim.
     #[command(subcommand)]
     Bench(BenchCommand),
@@ -69,6 +75,7 @@ fn main() -> ExitCode {
             allow_unsupported,
         } => inspect::run(&model, json, allow_unsupported),
         Command::Analyze(args) => analyze::run(&args),
+        Command::Forward(args) => forward::run(&args),
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
     };
     match result {

@@ -1,0 +1,62 @@
+//! OpenSim-readable tables of a forward run: the states table (Manager's `getStatesTable`
+//! labels: `/jointset/<joint>/<coord>/value|speed`, `/forceset/<muscle>/activation|fiber_length`)
+//! and a ForceReporter-style forces table (muscle tendon forces by muscle name).
+
+use handsim_osim::Model as OsimModel;
+use handsim_storage::{coordinate_speed_path, coordinate_value_path, Table};
+
+use super::forward::ForwardResult;
+use crate::forces::ForceSet;
+use crate::Model;
+
+/// The state labels in OpenSim's order: every coordinate's value and speed (coordinate order),
+/// then the muscle states.
+pub fn state_labels(osim: &OsimModel, model: &Model, forces: &ForceSet) -> Vec<String> {
+    let mut labels = Vec::new();
+    for c in model.coordinates() {
+        let joint = &osim.joints[c.joint].name;
+        labels.push(coordinate_value_path(joint, &c.name));
+        labels.push(coordinate_speed_path(joint, &c.name));
+    }
+    labels.extend(forces.state_names().iter().cloned());
+    labels
+}
+
+/// The states table of `result` (radians, `inDegrees=no`).
+pub fn states_table(
+    osim: &OsimModel,
+    model: &Model,
+    forces: &ForceSet,
+    result: &ForwardResult,
+) -> Table {
+    let mut t = Table::new("states", state_labels(osim, model, forces));
+    let mut row = Vec::new();
+    for r in &result.rows {
+        row.clear();
+        for (q, u) in r.q.iter().zip(&r.u) {
+            row.push(*q);
+            row.push(*u);
+        }
+        row.extend_from_slice(&r.z);
+        // Lengths match by construction.
+        let _ = t.push_row(r.time, &row);
+    }
+    t
+}
+
+/// Tendon force (N) of every muscle per recorded row, labelled by muscle name as OpenSim's
+/// ForceReporter does; empty if forces were not recorded.
+pub fn forces_table(forces: &ForceSet, result: &ForwardResult) -> Table {
+    let labels = forces.muscles().iter().map(|m| m.name.clone()).collect();
+    let mut t = Table::new("forces", labels);
+    let mut row = Vec::new();
+    for r in &result.rows {
+        if r.muscles.len() != forces.muscles().len() {
+            continue;
+        }
+        row.clear();
+        row.extend(r.muscles.iter().map(|m| m.tendon_force));
+        let _ = t.push_row(r.time, &row);
+    }
+    t
+}

@@ -1,0 +1,447 @@
+//! Forward setups as data: the `handsim-forward-setup-1` JSON files (schema in
+//! `tools/oracle/README.md`, section "forward_*.py") that both the OpenSim oracle scripts and
+//! handsim read, so both sides run the same experiment.
+//!
+//! A setup names the model, the integrator, the time span, initial coordinate values and
+//! speeds, locked and prescribed coordinates, constant excitations and the default
+//! activations. [`ForwardSetup::apply`] writes these into the typed model exactly as the
+//! oracle does through OpenSim's API (initial values become default values, locks and
+//! prescribed functions become coordinate properties, default activations muscle
+//! properties), so [`crate::Model::build`] and [`super::Forward::initial_state`] then
+//! reproduce `initSystem` + `equilibrateMuscles`.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use handsim_functions::{Function, Knots};
+use handsim_osim::{ForceKind, Model as OsimModel};
+use serde::Deserialize;
+
+use super::controls::ConstantControls;
+use super::forward::{Forward, ForwardOptions, InitialState};
+use crate::forces::{ForceSet, ForceSetOptions};
+use crate::simbody::{IntegratorMethod, IntegratorSettings};
+use crate::{Model, State};
+
+/// The schema tag of a setup file.
+pub const SETUP_SCHEMA: &str = "handsim-forward-setup-1";
+
+/// A function of time in a setup (`type` tag as OpenSim's class name).
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(tag = "type", deny_unknown_fields)]
+pub enum SetupFunction {
+    /// `PiecewiseLinearFunction` through (x s, y rad or m).
+    PiecewiseLinearFunction {
+        /// Times (s), strictly increasing.
+        x: Vec<f64>,
+        /// Values.
+        y: Vec<f64>,
+    },
+    /// `Constant`.
+    Constant {
+        /// The value.
+        value: f64,
+    },
+}
+
+impl SetupFunction {
+    /// The OpenSim function it describes.
+    pub fn to_function(&self) -> Result<Function, String> {
+        match self {
+            SetupFunction::Constant { value } if value.is_finite() => {
+                Ok(Function::Constant(*value))
+            }
+            SetupFunction::Constant { value } => {
+                Err(format!("Constant value {value} is not finite"))
+            }
+            SetupFunction::PiecewiseLinearFunction { x, y } => {
+                if x.len() != y.len() || x.len() < 2 {
+                    return Err(format!(
+                        "PiecewiseLinearFunction needs matching x and y with at least 2 points \
+                         (x has {}, y has {})",
+                        x.len(),
+                        y.len()
+                    ));
+                }
+                if x.iter().chain(y).any(|v| !v.is_finite()) || x.windows(2).any(|w| w[1] <= w[0]) {
+                    return Err(
+                        "PiecewiseLinearFunction: values must be finite and x strictly increasing"
+                            .into(),
+                    );
+                }
+                Ok(Function::PiecewiseLinear(Knots {
+                    x: x.clone(),
+                    y: y.clone(),
+                }))
+            }
+        }
+    }
+}
+
+/// `default_activation` of a setup: a number for every muscle, `"model"` (keep the file's) or
+/// `"excitation"` (each muscle starts at its own excitation).
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum DefaultActivation {
+    /// The same value for every muscle.
+    Value(f64),
+    /// `"model"` or `"excitation"`.
+    Rule(String),
+}
+
+fn default_true() -> bool {
+    true
+}
+fn default_report() -> String {
+    "every_internal_step".into()
+}
+fn default_activation_model() -> DefaultActivation {
+    DefaultActivation::Rule("model".into())
+}
+
+/// A `handsim-forward-setup-1` file.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ForwardSetup {
+    /// Must be [`SETUP_SCHEMA`].
+    pub schema: String,
+    /// Free text.
+    #[serde(default)]
+    pub description: String,
+    /// The model, relative to the shared-models directory (or absolute).
+    pub model: String,
+    /// Integrator name (OpenSim's `Manager::IntegratorMethod` names).
+    pub integrator: String,
+    /// Integrator accuracy.
+    pub accuracy: f64,
+    /// Minimum step (s), Simbody's default if absent.
+    #[serde(default)]
+    pub min_step: Option<f64>,
+    /// Maximum step (s).
+    #[serde(default)]
+    pub max_step: Option<f64>,
+    /// Internal step limit.
+    #[serde(default)]
+    pub step_limit: Option<u32>,
+    /// Initial time (s).
+    pub initial_time: f64,
+    /// Final time (s).
+    pub final_time: f64,
+    /// Initial coordinate values (rad, m) by coordinate name; others keep their defaults.
+    #[serde(default)]
+    pub initial_values: BTreeMap<String, f64>,
+    /// Initial speeds by coordinate name.
+    #[serde(default)]
+    pub initial_speeds: BTreeMap<String, f64>,
+    /// Coordinates locked at their initial value.
+    #[serde(default)]
+    pub locked: Vec<String>,
+    /// Coordinates prescribed as functions of time.
+    #[serde(default)]
+    pub prescribed: BTreeMap<String, SetupFunction>,
+    /// Constant excitations by muscle name.
+    #[serde(default)]
+    pub excitations: BTreeMap<String, f64>,
+    /// Excitation of muscles not listed.
+    #[serde(default)]
+    pub default_excitation: f64,
+    /// Default activation rule.
+    #[serde(default = "default_activation_model")]
+    pub default_activation: DefaultActivation,
+    /// Per-muscle default activations (override the rule).
+    #[serde(default)]
+    pub activation_overrides: BTreeMap<String, f64>,
+    /// Static fibre equilibrium at the initial state (ForwardTool does it).
+    #[serde(default = "default_true")]
+    pub equilibrate_muscles: bool,
+    /// Only `every_internal_step`.
+    #[serde(default = "default_report")]
+    pub report: String,
+}
+
+/// A bad setup, or one that does not fit its model.
+#[derive(Debug, thiserror::Error)]
+#[error("forward setup {file}: {message}")]
+pub struct SetupError {
+    /// The setup file (or `<setup>`).
+    pub file: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// Everything a run of a setup needs, built and initialised.
+pub struct PreparedRun {
+    /// The typed model with the setup applied.
+    pub osim: OsimModel,
+    /// The simulator model.
+    pub model: Arc<Model>,
+    /// Its forces.
+    pub forces: Arc<ForceSet>,
+    /// The simulator.
+    pub forward: Forward,
+    /// The initial state (assembled, muscles equilibrated if asked).
+    pub initial: InitialState,
+    /// The constant controls.
+    pub controls: ConstantControls,
+    /// Integrator settings and final time.
+    pub options: ForwardOptions,
+}
+
+impl ForwardSetup {
+    /// Reads and validates a setup file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<ForwardSetup, SetupError> {
+        let path = path.as_ref();
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| SetupError {
+            file: file.clone(),
+            message: format!("cannot read: {e}"),
+        })?;
+        ForwardSetup::from_json(&text, &file)
+    }
+
+    /// Parses and validates setup JSON; `file` names it in errors.
+    pub fn from_json(text: &str, file: &str) -> Result<ForwardSetup, SetupError> {
+        let err = |message: String| SetupError {
+            file: file.to_string(),
+            message,
+        };
+        let s: ForwardSetup = serde_json::from_str(text).map_err(|e| err(e.to_string()))?;
+        if s.schema != SETUP_SCHEMA {
+            return Err(err(format!(
+                "schema must be {SETUP_SCHEMA:?}, got {:?}",
+                s.schema
+            )));
+        }
+        s.integrator_method().map_err(err)?;
+        if s.report != "every_internal_step" {
+            return Err(err(format!(
+                "report {:?}: only \"every_internal_step\" is supported",
+                s.report
+            )));
+        }
+        if let DefaultActivation::Rule(r) = &s.default_activation {
+            if r != "model" && r != "excitation" {
+                return Err(err(format!(
+                    "default_activation {r:?}: must be a number, \"model\" or \"excitation\""
+                )));
+            }
+        }
+        if !(s.accuracy > 0.0 && s.accuracy.is_finite()) {
+            return Err(err(format!("accuracy {} must be positive", s.accuracy)));
+        }
+        if s.final_time.is_nan() || s.final_time <= s.initial_time {
+            return Err(err(format!(
+                "final_time {} must be after initial_time {}",
+                s.final_time, s.initial_time
+            )));
+        }
+        for (n, f) in &s.prescribed {
+            f.to_function()
+                .map_err(|e| err(format!("prescribed {n}: {e}")))?;
+        }
+        Ok(s)
+    }
+
+    fn integrator_method(&self) -> Result<IntegratorMethod, String> {
+        Ok(match self.integrator.as_str() {
+            "RungeKuttaMerson" => IntegratorMethod::RungeKuttaMerson,
+            "RungeKuttaFeldberg" => IntegratorMethod::RungeKuttaFeldberg,
+            "RungeKutta2" => IntegratorMethod::RungeKutta2,
+            "RungeKutta3" => IntegratorMethod::RungeKutta3,
+            "ExplicitEuler" => IntegratorMethod::ExplicitEuler,
+            "SemiExplicitEuler2" => IntegratorMethod::SemiExplicitEuler2,
+            "Verlet" => IntegratorMethod::Verlet,
+            other => {
+                return Err(format!(
+                    "integrator {other:?} is not supported (RungeKuttaMerson, \
+                     RungeKuttaFeldberg, RungeKutta2, RungeKutta3, ExplicitEuler, \
+                     SemiExplicitEuler2, Verlet)"
+                ))
+            }
+        })
+    }
+
+    /// The model file: `model` resolved against `models_dir` unless absolute.
+    pub fn model_path(&self, models_dir: &Path) -> PathBuf {
+        let p = Path::new(&self.model);
+        if p.is_absolute() {
+            p.to_path_buf()
+        } else {
+            models_dir.join(p)
+        }
+    }
+
+    /// The excitation of muscle `name`.
+    pub fn excitation_of(&self, name: &str) -> f64 {
+        self.excitations
+            .get(name)
+            .copied()
+            .unwrap_or(self.default_excitation)
+    }
+
+    /// Writes the setup into the typed model, as the oracle does through OpenSim's API.
+    pub fn apply(&self, osim: &mut OsimModel) -> Result<(), String> {
+        let coord = |osim: &OsimModel, n: &str, what: &str| {
+            osim.coordinates
+                .iter()
+                .position(|c| c.name == n)
+                .ok_or_else(|| format!("{what}: no coordinate {n:?} in the model"))
+        };
+        let muscle_names: Vec<&str> = osim
+            .forces
+            .iter()
+            .filter(|f| f.is_muscle())
+            .map(|f| f.name.as_str())
+            .collect();
+        for n in self
+            .excitations
+            .keys()
+            .chain(self.activation_overrides.keys())
+        {
+            if !muscle_names.contains(&n.as_str()) {
+                return Err(format!("no muscle {n:?} in the model"));
+            }
+        }
+        for (n, v) in &self.initial_values {
+            let i = coord(osim, n, "initial_values")?;
+            osim.coordinates[i].default_value = *v;
+        }
+        for (n, v) in &self.initial_speeds {
+            let i = coord(osim, n, "initial_speeds")?;
+            osim.coordinates[i].default_speed_value = *v;
+        }
+        for (n, f) in &self.prescribed {
+            let i = coord(osim, n, "prescribed")?;
+            let f = f.to_function()?;
+            let c = &mut osim.coordinates[i];
+            c.default_value = f.value1(self.initial_time);
+            c.prescribed_function = Some(f);
+            c.prescribed = true;
+        }
+        for n in &self.locked {
+            let i = coord(osim, n, "locked")?;
+            osim.coordinates[i].locked = true;
+        }
+        for f in &mut osim.forces {
+            let name = f.name.clone();
+            match &mut f.kind {
+                ForceKind::Millard2012(m) => {
+                    if let Some(a) = self.activation_overrides.get(&name) {
+                        m.default_activation = *a;
+                    } else {
+                        match &self.default_activation {
+                            DefaultActivation::Value(a) => m.default_activation = *a,
+                            DefaultActivation::Rule(r) if r == "excitation" => {
+                                m.default_activation = self.excitation_of(&name)
+                            }
+                            DefaultActivation::Rule(_) => {}
+                        }
+                    }
+                }
+                ForceKind::Thelen2003(_) => {
+                    return Err(format!(
+                        "muscle {name:?} is a Thelen2003Muscle; setups support \
+                         Millard2012EquilibriumMuscle"
+                    ))
+                }
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// Integrator settings and final time of the setup (Manager semantics: every internal step
+    /// reported; unset limits stay Simbody's defaults).
+    pub fn options(&self) -> ForwardOptions {
+        ForwardOptions {
+            integrator: IntegratorSettings {
+                method: self.integrator_method().unwrap_or_default(),
+                accuracy: Some(self.accuracy),
+                min_step: self.min_step,
+                max_step: self.max_step,
+                internal_step_limit: self.step_limit,
+                ..IntegratorSettings::manager()
+            },
+            final_time: self.final_time,
+            ..ForwardOptions::default()
+        }
+    }
+
+    /// The constant controls of `forces`: each muscle its excitation, other actuators 0.
+    pub fn controls(&self, osim: &OsimModel, forces: &ForceSet) -> ConstantControls {
+        ConstantControls::new(
+            forces
+                .actuators()
+                .iter()
+                .map(|a| {
+                    if osim.forces[a.force].is_muscle() {
+                        self.excitation_of(&a.name)
+                    } else {
+                        0.0
+                    }
+                })
+                .collect(),
+        )
+    }
+
+    /// Reads the model (from `models_dir` unless absolute), applies the setup, builds model and
+    /// forces, assembles and equilibrates: ready to [`Forward::run`].
+    pub fn prepare(&self, models_dir: &Path) -> Result<PreparedRun, SetupError> {
+        self.prepare_with(models_dir, &ForceSetOptions::default())
+    }
+
+    /// As [`ForwardSetup::prepare`] with force-set options (e.g. leave out unsupported forces,
+    /// each listed in [`ForceSet::skipped`]).
+    pub fn prepare_with(
+        &self,
+        models_dir: &Path,
+        force_options: &ForceSetOptions,
+    ) -> Result<PreparedRun, SetupError> {
+        let file = self.model_path(models_dir);
+        let err = |message: String| SetupError {
+            file: self.model.clone(),
+            message,
+        };
+        let mut osim = handsim_osim::read(&file, &Default::default())
+            .map_err(|e| err(e.to_string()))?
+            .model;
+        self.apply(&mut osim).map_err(err)?;
+        self.prepare_model(osim, force_options)
+    }
+
+    /// As [`ForwardSetup::prepare`] for a typed model the setup has already been applied to.
+    pub fn prepare_model(
+        &self,
+        osim: OsimModel,
+        force_options: &ForceSetOptions,
+    ) -> Result<PreparedRun, SetupError> {
+        let err = |message: String| SetupError {
+            file: self.model.clone(),
+            message,
+        };
+        let model = Arc::new(Model::build(&osim).map_err(|e| err(e.to_string()))?);
+        let forces = Arc::new(
+            ForceSet::build(&osim, &model, force_options).map_err(|e| err(e.to_string()))?,
+        );
+        let forward = Forward::new(Arc::clone(&model), Arc::clone(&forces))
+            .map_err(|e| err(e.to_string()))?;
+        let mut st = State::new(Arc::clone(&model)).map_err(|e| err(e.to_string()))?;
+        st.set_time(self.initial_time);
+        st.assemble()
+            .map_err(|e| err(format!("initial assembly: {e}")))?;
+        let initial = forward
+            .initial_state(&mut st, self.initial_time, None, self.equilibrate_muscles)
+            .map_err(|e| err(e.to_string()))?;
+        let controls = self.controls(&osim, &forces);
+        Ok(PreparedRun {
+            osim,
+            model,
+            forces,
+            forward,
+            initial,
+            controls,
+            options: self.options(),
+        })
+    }
+}
