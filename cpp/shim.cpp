@@ -684,6 +684,23 @@ void constraint_forces(const SimbodySystem& sys, const SimbodyState& st, std::si
     for (int i = 0; i < nu; ++i) mobility_forces[i] = m[i];
 }
 
+void mobilizer_reaction_forces(const SimbodySystem& sys, const SimbodyState& st,
+                               rust::Slice<double> out) {
+    const SimTK::SimbodyMatterSubsystem& matter = finalized(sys).matter;
+    const SimTK::State& s = st.impl->state;
+    const int nb = matter.getNumBodies();  // ground included
+    need_len(out.size(), 6 * static_cast<std::size_t>(nb - 1), "reaction force buffer");
+    at_stage(s, SimTK::Stage::Acceleration, "mobilizer_reaction_forces");
+    SimTK::Vector_<SimTK::SpatialVec> F;
+    matter.calcMobilizerReactionForces(s, F);
+    need_len(F.size(), nb, "Simbody reaction forces");
+    for (int b = 1; b < nb; ++b)
+        for (int i = 0; i < 3; ++i) {
+            out[6 * (b - 1) + i] = F[b][0][i];
+            out[6 * (b - 1) + 3 + i] = F[b][1][i];
+        }
+}
+
 // ---- forward dynamics -----------------------------------------------------------------------
 
 void system_set_num_auxiliary(SimbodySystem& sys, std::size_t nz) {

@@ -179,6 +179,13 @@ void constraint_forces(const SimbodySystem& sys, const SimbodyState& st, std::si
                        rust::Slice<std::size_t> bodies, rust::Slice<double> body_forces,
                        rust::Slice<double> mobility_forces);
 
+// The reaction load each mobilizer applies to its outboard body
+// (SimbodyMatterSubsystem::calcMobilizerReactionForces): 6 numbers per non-ground body in
+// mobilized-body order, moment then force, at the body's mobilizer frame M origin, expressed
+// in Ground. Needs Stage::Acceleration.
+void mobilizer_reaction_forces(const SimbodySystem& sys, const SimbodyState& st,
+                               rust::Slice<double> out);
+
 // ---- forward dynamics (Rust forces through one Force::Custom) -------------------------------
 //
 // Every system carries one Force::Custom (added by new_system). Its calcForce calls the Rust

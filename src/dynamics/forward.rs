@@ -172,6 +172,10 @@ impl Forward {
     pub fn forces(&self) -> &Arc<ForceSet> {
         &self.forces
     }
+    /// The Simbody system (with the muscle states).
+    pub fn system(&self) -> &System {
+        &self.system
+    }
 
     /// OpenSim's initial state at `time`: the assembled `posture` (a [`State`] whose q/u are
     /// set and assembled by the caller, e.g. `State::new` + `State::assemble` = `initSystem`),

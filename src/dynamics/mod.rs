@@ -7,12 +7,14 @@
 //! | controls (constant, tabulated, closures) | [`controls`] |
 //! | the force callback: paths → muscles → loads and state derivatives | [`model_forces`] |
 //! | the run: initial state, integration, recorded rows, failure diagnosis | [`forward`] |
+//! | reaction loads of joints and constraints at a state | [`reactions`] |
 //! | setups as data (`handsim-forward-setup-1` JSON) | [`setup`] |
 //! | OpenSim-readable tables of a run (states, forces) | [`report`] |
 
 pub mod controls;
 pub mod forward;
 pub mod model_forces;
+pub mod reactions;
 pub mod report;
 pub mod setup;
 
@@ -22,4 +24,5 @@ pub use forward::{
     MuscleRecord,
 };
 pub use model_forces::{ForceWorkspace, ModelForces};
+pub use reactions::{shift_load, Reactions};
 pub use setup::{ForwardSetup, PreparedRun, SetupError, SETUP_SCHEMA};

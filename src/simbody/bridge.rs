@@ -167,6 +167,11 @@ pub(crate) mod ffi {
             body_forces: &mut [f64],
             mobility_forces: &mut [f64],
         ) -> Result<()>;
+        fn mobilizer_reaction_forces(
+            sys: &SimbodySystem,
+            st: &SimbodyState,
+            out: &mut [f64],
+        ) -> Result<()>;
         fn mass_matrix(sys: &SimbodySystem, st: &SimbodyState, out: &mut [f64]) -> Result<()>;
 
         fn system_set_num_auxiliary(sys: Pin<&mut SimbodySystem>, nz: usize) -> Result<()>;

@@ -684,6 +684,20 @@ impl System {
         })
     }
 
+    /// The reaction load of every mobilizer on its outboard body
+    /// (`calcMobilizerReactionForces`): 6 numbers per body (moment N·m, then force N) at the
+    /// origin of the body's mobilizer frame M, in Ground; `out` has 6 × [`System::num_bodies`]
+    /// entries. Needs Stage::Acceleration (realize with the forces that act).
+    pub fn mobilizer_reaction_forces(
+        &self,
+        st: &State,
+        out: &mut [f64],
+    ) -> Result<(), SimbodyError> {
+        self.check(st)?;
+        ffi::mobilizer_reaction_forces(self.sys(), st.raw_ref(), out)
+            .context("calcMobilizerReactionForces")
+    }
+
     /// The system mass matrix M (nu × nu, row-major, kg·m² / kg mixed by coordinate type) at
     /// the configuration of `st`. Needs Stage::Position.
     pub fn mass_matrix(&self, st: &State, out: &mut [f64]) -> Result<(), SimbodyError> {
