@@ -4,9 +4,10 @@ use std::sync::Arc;
 
 use handsim_osim::{ConstraintKind as OsimConstraint, FrameRef, JointKind, Model as OsimModel};
 
-use super::frames::in_base;
+use super::frames::{compose, in_base};
 use super::function_adapter::OpenSimFunction;
 use super::multibody_graph::{build_graph, graph_body, GraphJoint};
+use super::native_mobilizer::{native_form, BuildOptions};
 use super::{BodyInfo, BuildError, ConstraintInfo, ConstraintOrigin, CoordinateInfo, Model};
 use crate::simbody::{
     BodyDescription, BodyRef, ConstantFunction, ConstraintDescription, ConstraintKind,
@@ -38,8 +39,9 @@ impl Model {
     ///
     /// * the multibody tree in OpenSim's multibody-graph order (see `multibody_graph`), with
     ///   reversed joints where the graph reverses them (frames swapped, `Direction::Reverse`);
-    /// * CustomJoint → `MobilizedBody::FunctionBased` with the typed model's axis functions,
-    ///   other joints native (Ball/Free in Euler-angle mode);
+    /// * CustomJoint → `MobilizedBody::FunctionBased` with the typed model's axis functions
+    ///   (or the equivalent native Pin/Universal, see [`Model::build_with`]), other joints
+    ///   native (Ball/Free in Euler-angle mode);
     /// * joint frames composed through offset frames to the base body;
     /// * constraints: CoordinateCouplerConstraint (residual scale·f(q_ind) − q_dep, enabled
     ///   from `isEnforced`), WeldConstraint, PointConstraint (locations in the base bodies,
@@ -54,7 +56,20 @@ impl Model {
     /// that is neither Weld, Ball nor Free (OpenSim would split a body into a "slave"), a
     /// body not connected to ground by joints, a joint whose child is ground or whose frames
     /// share a base body, massless terminal bodies, unusable paths.
+    ///
+    /// Same as [`Model::build_with`] with the default [`BuildOptions`]: a CustomJoint that is
+    /// exactly a Pin or Universal becomes that native mobilizer (same q and u, kinematics equal
+    /// to roundoff, several times cheaper to realize than FunctionBased).
     pub fn build(osim: &OsimModel) -> Result<Model, BuildError> {
+        Model::build_with(osim, &BuildOptions::default())
+    }
+
+    /// [`Model::build`] with options: `native_mobilizers: false` builds every CustomJoint as
+    /// `MobilizedBody::FunctionBased`, exactly as OpenSim does; `true` (the default) builds a
+    /// CustomJoint whose spatial transform is one rotation, or two perpendicular rotations,
+    /// each `±q + c` of its own coordinate (other axes constant) as a native Pin or Universal
+    /// between joint frames rotated so that X_FM(q) is unchanged (`native_mobilizer`).
+    pub fn build_with(osim: &OsimModel, options: &BuildOptions) -> Result<Model, BuildError> {
         // ---- graph ------------------------------------------------------------------------
         let graph_index = |f: FrameRef| -> usize {
             match osim.base_frame(f) {
@@ -147,13 +162,8 @@ impl Model {
         for (k, m) in graph.mobilizers.iter().enumerate() {
             let j = &osim.joints[m.joint];
             let ob = &osim.bodies[m.outboard - 1];
-            let (_, x_parent) = in_base(osim, j.parent);
-            let (_, x_child) = in_base(osim, j.child);
-            let (x_pf, x_bm) = if m.reversed {
-                (x_child, x_parent)
-            } else {
-                (x_parent, x_child)
-            };
+            let (_, mut x_parent) = in_base(osim, j.parent);
+            let (_, mut x_child) = in_base(osim, j.child);
             let mobilizer = match &j.kind {
                 JointKind::Weld => Mobilizer::Weld,
                 JointKind::Pin => Mobilizer::Pin,
@@ -198,11 +208,29 @@ impl Model {
                     let axes: [SpatialAxis; 6] = axes
                         .try_into()
                         .map_err(|_| joint_err(&j.name, "needs six transform axes"))?;
-                    Mobilizer::FunctionBased {
-                        nmobilities: j.coordinates.len(),
-                        axes: Box::new(axes),
+                    let native = options
+                        .native_mobilizers
+                        .then(|| native_form(st, &j.coordinates, m.reversed))
+                        .flatten();
+                    match native {
+                        // X_FM(q) = A·X_native(q)·B⁻¹ on the joint's own F and M (before any
+                        // reversal swaps them).
+                        Some(n) => {
+                            x_parent = compose(&x_parent, &n.a);
+                            x_child = compose(&x_child, &n.b);
+                            n.mobilizer
+                        }
+                        None => Mobilizer::FunctionBased {
+                            nmobilities: j.coordinates.len(),
+                            axes: Box::new(axes),
+                        },
                     }
                 }
+            };
+            let (x_pf, x_bm) = if m.reversed {
+                (x_child, x_parent)
+            } else {
+                (x_parent, x_child)
             };
             for (mobility, &c) in j.coordinates.iter().enumerate() {
                 if let Some(slot) = coord_refs.get_mut(c) {

@@ -40,6 +40,7 @@ mod frames;
 mod function_adapter;
 mod moment_arm;
 mod multibody_graph;
+pub mod native_mobilizer;
 mod paths;
 mod state;
 
