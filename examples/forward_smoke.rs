@@ -26,8 +26,10 @@ fn main() {
     let mut st = handsim::State::new(model.clone()).unwrap();
     st.assemble().unwrap();
     let f = Forward::new(model.clone(), forces.clone()).unwrap();
-    let init = f.initial_state(&mut st, 0.0, None, true).unwrap();
     let controls = ConstantControls::new(vec![0.0; forces.num_controls()]);
+    let init = f
+        .initial_state(&mut st, 0.0, None, true, &controls)
+        .unwrap();
     let opts = ForwardOptions {
         final_time: tf,
         ..Default::default()

@@ -182,13 +182,15 @@ impl Forward {
     /// muscle activations = `activations[k]` (ForceSet muscle order; `None` ⇒ each muscle's
     /// `default_activation`), fibre lengths = the static equilibrium at those activations and
     /// the posture's path lengths when `equilibrate` (ForwardTool's `equilibrateMuscles`),
-    /// else `default_fiber_length` clamped to the minimum.
+    /// else `default_fiber_length` clamped to the minimum. A muscle that ignores activation
+    /// dynamics is equilibrated at its control at `time` (its activation is its excitation).
     pub fn initial_state(
         &self,
         posture: &mut State,
         time: f64,
         activations: Option<&[f64]>,
         equilibrate: bool,
+        controls: &dyn ControlSource,
     ) -> Result<InitialState, ForwardError> {
         let fail = |message: String, culprit: Option<String>| ForwardError {
             time,
@@ -200,11 +202,17 @@ impl Forward {
             .realize()
             .map_err(|e| fail(format!("realizing the initial posture: {e}"), None))?;
         let mut z = vec![0.0; self.forces.num_states()];
+        let mut u0 = vec![0.0; self.forces.num_controls()];
+        controls.controls(time, &mut u0);
         for (k, m) in self.forces.muscles.iter().enumerate() {
             let p = m.model.parameters();
-            let a = activations
-                .and_then(|a| a.get(k).copied())
-                .unwrap_or(p.default_activation);
+            let a = if p.ignore_activation_dynamics {
+                u0[m.control]
+            } else {
+                activations
+                    .and_then(|a| a.get(k).copied())
+                    .unwrap_or(p.default_activation)
+            };
             if let Some(i) = m.activation_state {
                 z[i] = a;
             }
@@ -445,11 +453,6 @@ struct Recorder {
     q: Vec<f64>,
     u: Vec<f64>,
     z: Vec<f64>,
-    transforms: Vec<f64>,
-    velocities: Vec<f64>,
-    body_forces: Vec<f64>,
-    mobility_forces: Vec<f64>,
-    zdot: Vec<f64>,
     record_forces: bool,
     /// q, u, z (system layout) of the last state looked at, for diagnosis.
     last_raw: Vec<f64>,
@@ -458,16 +461,10 @@ struct Recorder {
 impl Recorder {
     fn new(f: &Forward, record_forces: bool) -> Recorder {
         let (nq, nu, nz) = (f.model.nq(), f.model.nu(), f.forces.num_states());
-        let nb = f.model.description().bodies.len();
         Recorder {
             q: vec![0.0; nq],
             u: vec![0.0; nu],
             z: vec![0.0; nz],
-            transforms: vec![0.0; 12 * nb],
-            velocities: vec![0.0; 6 * nb],
-            body_forces: vec![0.0; 6 * nb],
-            mobility_forces: vec![0.0; nu],
-            zdot: vec![0.0; nz],
             record_forces,
             last_raw: vec![],
         }
@@ -511,61 +508,78 @@ impl Forward {
             muscles: vec![],
         };
         if rec.record_forces {
-            sys.realize(st, Stage::Velocity)?;
-            sys.body_transforms(st, &mut rec.transforms)?;
-            sys.body_velocities(st, &mut rec.velocities)?;
-            rec.body_forces.fill(0.0);
-            rec.mobility_forces.fill(0.0);
-            rec.zdot.fill(0.0);
-            let input = ForceInput {
-                time: st.time(),
-                q: &rec.q,
-                u: &rec.u,
-                transforms: &rec.transforms,
-                velocities: &rec.velocities,
-                z: &rec.z,
-            };
-            let mut out = ForceOutput {
-                body_forces: &mut rec.body_forces,
-                mobility_forces: &mut rec.mobility_forces,
-                zdot: &mut rec.zdot,
-            };
-            ModelForces {
-                model: &self.model,
-                forces: &self.forces,
-                controls,
-                workspace: ws,
-            }
-            .evaluate(&input, &mut out)?;
+            row.muscles = self.evaluate_records(st, controls, ws)?;
             row.controls = ws.controls.clone();
-            row.muscles = self
-                .forces
-                .muscles
-                .iter()
-                .zip(&ws.muscles)
-                .map(|(m, e)| match e {
-                    Some(e) => MuscleRecord {
-                        tendon_force: e.dynamics.tendon_force,
-                        active_fiber_force: e.dynamics.active_fiber_force,
-                        passive_fiber_force: e.dynamics.passive_fiber_force,
-                        fiber_length: e.length.fiber_length,
-                        fiber_velocity: e.velocity.fiber_velocity,
-                        activation: e.dynamics.activation,
-                        path_length: ws.lengths[m.path],
-                    },
-                    None => MuscleRecord {
-                        tendon_force: 0.0,
-                        active_fiber_force: 0.0,
-                        passive_fiber_force: 0.0,
-                        fiber_length: f64::NAN,
-                        fiber_velocity: 0.0,
-                        activation: f64::NAN,
-                        path_length: ws.lengths[m.path],
-                    },
-                })
-                .collect();
         }
         result.rows.push(row);
         Ok(())
+    }
+
+    /// One force evaluation at `st` (realized here to Velocity) and the muscle outputs it gives;
+    /// `ws` then holds the controls and path quantities of that evaluation.
+    pub(crate) fn evaluate_records(
+        &self,
+        st: &mut SimState,
+        controls: &dyn ControlSource,
+        ws: &mut ForceWorkspace,
+    ) -> Result<Vec<MuscleRecord>, SimbodyError> {
+        let sys = &self.system;
+        let (nq, nu, nz, nb) = (sys.nq(), sys.nu(), sys.num_auxiliary(), sys.num_bodies());
+        let (mut q, mut u, mut z) = (vec![0.0; nq], vec![0.0; nu], vec![0.0; nz]);
+        let (mut transforms, mut velocities) = (vec![0.0; 12 * nb], vec![0.0; 6 * nb]);
+        let (mut body_forces, mut mobility_forces, mut zdot) =
+            (vec![0.0; 6 * nb], vec![0.0; nu], vec![0.0; nz]);
+        st.q(&mut q)?;
+        st.u(&mut u)?;
+        sys.z(st, &mut z)?;
+        sys.realize(st, Stage::Velocity)?;
+        sys.body_transforms(st, &mut transforms)?;
+        sys.body_velocities(st, &mut velocities)?;
+        let input = ForceInput {
+            time: st.time(),
+            q: &q,
+            u: &u,
+            transforms: &transforms,
+            velocities: &velocities,
+            z: &z,
+        };
+        let mut out = ForceOutput {
+            body_forces: &mut body_forces,
+            mobility_forces: &mut mobility_forces,
+            zdot: &mut zdot,
+        };
+        ModelForces {
+            model: &self.model,
+            forces: &self.forces,
+            controls,
+            workspace: ws,
+        }
+        .evaluate(&input, &mut out)?;
+        Ok(self
+            .forces
+            .muscles
+            .iter()
+            .zip(&ws.muscles)
+            .map(|(m, e)| match e {
+                Some(e) => MuscleRecord {
+                    tendon_force: e.dynamics.tendon_force,
+                    active_fiber_force: e.dynamics.active_fiber_force,
+                    passive_fiber_force: e.dynamics.passive_fiber_force,
+                    fiber_length: e.length.fiber_length,
+                    fiber_velocity: e.velocity.fiber_velocity,
+                    activation: e.dynamics.activation,
+                    path_length: ws.lengths[m.path],
+                },
+                None => MuscleRecord {
+                    tendon_force: 0.0,
+                    active_fiber_force: 0.0,
+                    passive_fiber_force: 0.0,
+                    fiber_length: f64::NAN,
+                    fiber_velocity: 0.0,
+                    activation: f64::NAN,
+                    path_length: ws.lengths[m.path],
+                },
+            })
+            .collect())
     }
 }

@@ -24,5 +24,5 @@ pub use forward::{
     MuscleRecord,
 };
 pub use model_forces::{ForceWorkspace, ModelForces};
-pub use reactions::{shift_load, Reactions};
+pub use reactions::{shift_load, Reactions, StateDerivatives};
 pub use setup::{ForwardSetup, PreparedRun, SetupError, SETUP_SCHEMA};

@@ -4,7 +4,7 @@
 //! tip.
 
 use super::controls::ControlSource;
-use super::forward::{Forward, InitialState};
+use super::forward::{Forward, InitialState, MuscleRecord};
 use super::model_forces::{ForceWorkspace, ModelForces};
 use crate::simbody::{ConstraintForces, SimbodyError, Stage};
 
@@ -56,6 +56,69 @@ impl Forward {
             mobilizers,
             constraints,
         })
+    }
+}
+
+/// The time derivatives of a state, as the integrator sees them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StateDerivatives {
+    /// q̇ in system layout.
+    pub qdot: Vec<f64>,
+    /// u̇ in system layout.
+    pub udot: Vec<f64>,
+    /// ż in [`crate::forces::ForceSet::state_names`] order.
+    pub zdot: Vec<f64>,
+}
+
+impl Forward {
+    /// q̇, u̇ and ż at `state` with the force set and `controls` (the equations of motion the
+    /// integrator integrates, evaluated once).
+    pub fn derivatives(
+        &self,
+        state: &InitialState,
+        controls: &dyn ControlSource,
+    ) -> Result<StateDerivatives, SimbodyError> {
+        let sys = self.system();
+        let mut st = sys.default_state()?;
+        st.set_time(state.time);
+        st.set_q(&state.q)?;
+        st.set_u(&state.u)?;
+        sys.set_z(&mut st, &state.z)?;
+        let mut ws = ForceWorkspace::new(self.model(), self.forces());
+        let mut force = ModelForces {
+            model: self.model(),
+            forces: self.forces(),
+            controls,
+            workspace: &mut ws,
+        };
+        sys.realize_with_force(&mut st, Stage::Acceleration, &mut force)?;
+        let mut d = StateDerivatives {
+            qdot: vec![0.0; sys.nq()],
+            udot: vec![0.0; sys.nu()],
+            zdot: vec![0.0; sys.num_auxiliary()],
+        };
+        st.qdot(&mut d.qdot)?;
+        st.udot(&mut d.udot)?;
+        sys.zdot(&st, &mut d.zdot)?;
+        Ok(d)
+    }
+}
+
+impl Forward {
+    /// Muscle outputs at `state` (one force evaluation), ForceSet muscle order.
+    pub fn muscle_outputs(
+        &self,
+        state: &InitialState,
+        controls: &dyn ControlSource,
+    ) -> Result<Vec<MuscleRecord>, SimbodyError> {
+        let sys = self.system();
+        let mut st = sys.default_state()?;
+        st.set_time(state.time);
+        st.set_q(&state.q)?;
+        st.set_u(&state.u)?;
+        sys.set_z(&mut st, &state.z)?;
+        let mut ws = ForceWorkspace::new(self.model(), self.forces());
+        self.evaluate_records(&mut st, controls, &mut ws)
     }
 }
 

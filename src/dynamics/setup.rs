@@ -430,10 +430,16 @@ impl ForwardSetup {
         st.set_time(self.initial_time);
         st.assemble()
             .map_err(|e| err(format!("initial assembly: {e}")))?;
-        let initial = forward
-            .initial_state(&mut st, self.initial_time, None, self.equilibrate_muscles)
-            .map_err(|e| err(e.to_string()))?;
         let controls = self.controls(&osim, &forces);
+        let initial = forward
+            .initial_state(
+                &mut st,
+                self.initial_time,
+                None,
+                self.equilibrate_muscles,
+                &controls,
+            )
+            .map_err(|e| err(e.to_string()))?;
         Ok(PreparedRun {
             osim,
             model,
