@@ -10,7 +10,12 @@ twice:
   * set "static":  u = 0 (every coordinate);
   * set "moving":  independent u uniform in [-U_MAX, U_MAX] rad/s (m/s), dependent
                    u = scale_factor * f'(q_indep) * u_indep from the coupler function (the
-                   chain rule; Simbody's velocity constraint error is recorded as `uerr_max`).
+                   chain rule; Simbody's velocity constraint error is recorded as `uerr_max`);
+                   after the equilibrium every compliant fibre-length state is moved by
+                   eps * l_opt, eps uniform in [-LCE_OFFSET, LCE_OFFSET] (seeded, one per muscle
+                   and posture), so the damped velocity Newton has a force imbalance to resolve
+                   (at equilibrium it returns ~0 whatever the path speed; only a rigid tendon's
+                   fibre velocity follows the path speed directly).
 For each activation in ACTIVATIONS, starting from a copy of the initSystem() state (fibre
 lengths at their defaults, as ForwardTool's), every muscle's activation state is set
 (`setActivation`), then `model.equilibrateMuscles(state)` (path speed taken as 0 by OpenSim's
@@ -18,12 +23,14 @@ static solve, so the "moving" fibre lengths equal the "static" ones), and the st
 to Dynamics. If equilibrateMuscles throws (it equilibrates every other muscle first, then
 throws for the first failure), each muscle's `computeEquilibrium` is retried alone to name the
 failures, which are recorded in `equilibrium_failed` as [muscle index, first line of the error].
+`fiber_length_equilibrium` is the fibre-length state equilibrateMuscles left (null for rigid
+tendons), `fiber_length_state` the one the outputs were computed from (moved in "moving").
 
 Per posture: `q`, `u` (coordinate-set order), `length` and `lengthening_speed` of every muscle
 (getLength / getLengtheningSpeed, m and m/s). Per posture and activation, per muscle:
-`fiber_length_state` (the fiber_length state variable, m; null for rigid tendons),
+`fiber_length_equilibrium`, `fiber_length_state` (m, above),
 `fiber_length` (getFiberLength, m), `normalized_fiber_length`, `pennation_angle` (rad),
-`tendon_length` (m), `fiber_velocity` (m/s), `force_velocity_multiplier`,
+`tendon_length` (m), `fiber_velocity`, `tendon_velocity` (m/s), `force_velocity_multiplier`,
 `active_fiber_force`, `passive_fiber_force`, `tendon_force` (N).
 Non-finite doubles (MoBL's wrapping returns NaN lengths at some postures) are the strings
 "NaN", "Infinity", "-Infinity".
@@ -34,8 +41,10 @@ version; `muscles[]` the parameters OpenSim holds after initSystem (to check the
 parameter conversion before comparing outputs).
 
 Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/muscle_equilibrium.py [arms|mobl|all] [--check-inputs]
-      (--check-inputs: only verify that the committed outputs were made from the current model
-      files, seed, counts and OpenSim version; exit 1 if not)
+      (about 11 s CPU for both models, ~15-25 s wall on the shared 2-core machine; output
+      ~14 MB, byte-identical between runs. --check-inputs: only verify that the committed
+      outputs were made from the current model files, seed, counts and OpenSim version; exit 1
+      if not)
 Env:  HANDSIM_SHARED_MODELS (default <repo>/../shared/models); a missing model is skipped with a
       loud SKIPPED line.
 """
@@ -59,6 +68,8 @@ N_POSTURES = 100
 ACTIVATIONS = [0.01, 0.5, 1.0]
 # moving set: independent speeds uniform in [-U_MAX, U_MAX] (rad/s or m/s)
 U_MAX = 4.0
+# moving set: fibre-length state = equilibrium + uniform [-LCE_OFFSET, LCE_OFFSET] * l_opt
+LCE_OFFSET = 0.01
 
 MODELS = {
     "arms": "arms/Hand_Wrist_Model_for_development.osim",
@@ -71,6 +82,7 @@ OUTPUTS = [
     ("pennation_angle", "getPennationAngle"),
     ("tendon_length", "getTendonLength"),
     ("fiber_velocity", "getFiberVelocity"),
+    ("tendon_velocity", "getTendonVelocity"),
     ("force_velocity_multiplier", "getForceVelocityMultiplier"),
     ("active_fiber_force", "getActiveFiberForce"),
     ("passive_fiber_force", "getPassiveFiberForce"),
@@ -179,7 +191,7 @@ class Oracle:
         self.model.assemble(s)
         return s
 
-    def record(self, kind, set_name, posed, u_ind):
+    def record(self, kind, set_name, posed, u_ind, eps):
         m = self.model
         s = osim.State(posed)
         self.set_speeds(s, u_ind)
@@ -208,8 +220,16 @@ class Oracle:
                         mu.computeEquilibrium(s)
                     except Exception as e:  # noqa: BLE001
                         failed.append([k, first_line(e)])
+            equilibrium = [None if self.rigid[k] else mu.getStateVariableValue(s, "fiber_length")
+                           for k, mu in enumerate(self.muscles)]
+            if eps is not None:
+                # off equilibrium, so that the velocity solve has a force imbalance to resolve
+                for k, mu in enumerate(self.muscles):
+                    if not self.rigid[k]:
+                        mu.setFiberLength(s, equilibrium[k] + eps[k] * mu.getOptimalFiberLength())
             m.realizeDynamics(s)
             out = {"activation": a, "equilibrium_failed": failed,
+                   "fiber_length_equilibrium": [None if x is None else num(x) for x in equilibrium],
                    "fiber_length_state": [None if self.rigid[k] else
                                           num(mu.getStateVariableValue(s, "fiber_length"))
                                           for k, mu in enumerate(self.muscles)]}
@@ -243,8 +263,9 @@ def run(key):
     for kind, q_ind in plans:
         posed = o.assembled(q_ind)
         u_ind = {i: rng.uniform(-U_MAX, U_MAX) for i in o.independent}
-        for set_name, u in (("static", {}), ("moving", u_ind)):
-            r = o.record(kind, set_name, posed, u)
+        eps = [rng.uniform(-LCE_OFFSET, LCE_OFFSET) for _ in o.muscles]
+        for set_name, u, e in (("static", {}, None), ("moving", u_ind, eps)):
+            r = o.record(kind, set_name, posed, u, e)
             failures += sum(len(b["equilibrium_failed"]) for b in r["by_activation"])
             records.append(r)
     elapsed = time.time() - t0
@@ -259,6 +280,7 @@ def run(key):
             "records": len(records),
             "activations": ACTIVATIONS,
             "moving_speed_max": U_MAX,
+            "moving_fiber_length_offset": LCE_OFFSET,
             "equilibrium_failures": failures,
         },
         "coordinates": [c.getName() for c in o.coords],
@@ -298,7 +320,8 @@ def check_inputs(key):
     if gen["model_sha256"] != sha256(path):
         bad.append(f"{key}: model file changed (sha256 differs from the committed output)")
     for k, want in (("seed", SEED), ("postures", N_POSTURES), ("activations", ACTIVATIONS),
-                    ("moving_speed_max", U_MAX), ("opensim_version", osim.GetVersion())):
+                    ("moving_speed_max", U_MAX), ("moving_fiber_length_offset", LCE_OFFSET),
+                    ("opensim_version", osim.GetVersion())):
         if gen[k] != want:
             bad.append(f"{key}: {k} {gen[k]!r} in output, {want!r} here")
     return bad
