@@ -1,0 +1,67 @@
+//! Failing forward simulations end in a diagnosed [`ForwardError`] (time, message, likely
+//! culprit, partial trajectory), never a panic or a hang: step and wall-time budgets, a control
+//! that becomes NaN, on Tug_of_War_Millard. (The ARMS case of an excitation that drives a joint
+//! far out of range is in `tests/forward_arms_opensim.rs`.)
+
+use std::time::Duration;
+
+use handsim::dynamics::{ForwardError, ForwardSetup};
+
+fn tug_of_war() -> Option<handsim::dynamics::PreparedRun> {
+    let Some(models) = handsim_testdata::shared_models() else {
+        eprintln!("SKIP: ../shared/models not found (set HANDSIM_SHARED_MODELS); test not run");
+        return None;
+    };
+    let setup = ForwardSetup::from_file(
+        handsim_testdata::repo_root().join("tests/reference/muscle_forward/tug_of_war.setup.json"),
+    )
+    .unwrap();
+    Some(setup.prepare(&models).unwrap())
+}
+
+#[test]
+fn step_budget_stops_with_the_partial_trajectory() {
+    let Some(run) = tug_of_war() else { return };
+    let mut opts = run.options.clone();
+    opts.step_budget = Some(10);
+    let e: ForwardError = run
+        .forward
+        .run(&run.initial, &run.controls, &opts, &mut |_| {})
+        .unwrap_err();
+    assert!(e.message.contains("step budget of 10"), "{e}");
+    assert_eq!(e.partial.rows.len(), 11, "initial row + 10 steps");
+    assert!(e.time > 0.0 && e.time < opts.final_time);
+    assert_eq!(e.partial.rows.last().unwrap().time, e.time);
+}
+
+#[test]
+fn wall_time_budget_stops_a_long_run() {
+    let Some(run) = tug_of_war() else { return };
+    let mut opts = run.options.clone();
+    opts.final_time = 1e6;
+    opts.wall_time_budget = Some(Duration::from_millis(200));
+    let e = run
+        .forward
+        .run(&run.initial, &run.controls, &opts, &mut |_| {})
+        .unwrap_err();
+    assert!(e.message.contains("wall-time budget"), "{e}");
+    assert!(!e.partial.rows.is_empty());
+}
+
+#[test]
+fn nan_control_names_the_muscle_and_the_time() {
+    let Some(run) = tug_of_war() else { return };
+    let right = run.forces.control_index("RightMuscle").unwrap();
+    let controls = move |t: f64, out: &mut [f64]| {
+        out[right] += if t > 0.05 { f64::NAN } else { 0.5 };
+    };
+    let e = run
+        .forward
+        .run(&run.initial, &controls, &run.options, &mut |_| {})
+        .unwrap_err();
+    let text = e.to_string();
+    assert!(text.contains("RightMuscle"), "{text}");
+    assert!(e.time >= 0.04 && e.time <= 0.06, "{text}");
+    assert!(e.partial.rows.iter().all(|r| r.time <= e.time));
+    eprintln!("diagnosis: {text}");
+}
