@@ -227,21 +227,16 @@ fn resolve(osim: &OsimModel, sim: &Model, frame: FrameRef) -> Result<(Attachment
             .map(|o| o.name.clone())
             .ok_or_else(|| format!("offset frame index {i} out of range"))?,
     };
-    loop {
-        match f {
-            FrameRef::Offset(i) => {
-                let o = osim
-                    .offset_frames
-                    .get(i)
-                    .ok_or_else(|| format!("offset frame index {i} out of range"))?;
-                if chain.len() > osim.offset_frames.len() {
-                    return Err(format!("frame '{name}': offset frames form a cycle"));
-                }
-                chain.push((body_xyz_rotation(o.orientation), o.translation));
-                f = o.parent;
-            }
-            _ => break,
+    while let FrameRef::Offset(i) = f {
+        let o = osim
+            .offset_frames
+            .get(i)
+            .ok_or_else(|| format!("offset frame index {i} out of range"))?;
+        if chain.len() > osim.offset_frames.len() {
+            return Err(format!("frame '{name}': offset frames form a cycle"));
         }
+        chain.push((body_xyz_rotation(o.orientation), o.translation));
+        f = o.parent;
     }
     let pose = match f {
         FrameRef::Ground => pose_index(BodyRef::Ground),

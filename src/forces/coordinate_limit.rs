@@ -76,12 +76,8 @@ impl SmoothStep {
             return self.y1;
         }
         // stepAny(0, 1, x0, 1/(x1 − x0), x) = 0 + 1·stepUp(clamp(t, 0, 1)).
-        let mut t = (x - self.x0) * self.ooxr;
-        if t < 0.0 {
-            t = 0.0;
-        } else if t > 1.0 {
-            t = 1.0;
-        }
+        // Simbody's clampInPlace; NaN stays NaN, as with f64::clamp.
+        let t = ((x - self.x0) * self.ooxr).clamp(0.0, 1.0);
         let f = 0.0 + 1.0 * (t * t * t * (10.0 + t * (6.0 * t - 15.0)));
         self.y0 + f * self.yr
     }

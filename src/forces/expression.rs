@@ -973,7 +973,7 @@ impl Expression {
                 continue;
             }
             stripped.push(ch);
-            column.extend(std::iter::repeat(k + 1).take(ch.len_utf8()));
+            column.extend(std::iter::repeat_n(k + 1, ch.len_utf8()));
         }
         let error = |(at, message): Fail| ExpressionError {
             expression: text.to_string(),
