@@ -41,7 +41,7 @@ version; `muscles[]` the parameters OpenSim holds after initSystem (to check the
 parameter conversion before comparing outputs).
 
 Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/muscle_equilibrium.py [arms|mobl|all] [--check-inputs]
-      (about 11 s CPU for both models, ~15-25 s wall on the shared 2-core machine; output
+      (about 11-12 s CPU for both models, 16-34 s wall on the shared 2-core machine; output
       ~14 MB, byte-identical between runs. --check-inputs: only verify that the committed
       outputs were made from the current model files, seed, counts and OpenSim version; exit 1
       if not)
