@@ -55,7 +55,7 @@ def load_setup(path):
     if not (da in ("model", "excitation") or isinstance(da, (int, float))):
         raise ValueError(f"{path}: default_activation must be a number, 'model' or 'excitation'")
     for name, fn in s.get("prescribed", {}).items():
-        if fn.get("type") not in ("PiecewiseLinearFunction", "Constant"):
+        if fn.get("type") not in ("PiecewiseLinearFunction", "Constant", "StepFunction"):
             raise ValueError(f"{path}: prescribed {name}: unsupported function type {fn.get('type')!r}")
     return s
 
@@ -67,6 +67,10 @@ def model_path(setup):
 def make_function(fn):
     if fn["type"] == "Constant":
         return osim.Constant(float(fn["value"]))
+    if fn["type"] == "StepFunction":
+        # OpenSim's smooth step (SimTK::Function::Step): C2, constant outside [start, end]
+        return osim.StepFunction(float(fn["start_time"]), float(fn["end_time"]),
+                                 float(fn["start_value"]), float(fn["end_value"]))
     f = osim.PiecewiseLinearFunction()
     if len(fn["x"]) != len(fn["y"]) or len(fn["x"]) < 2:
         raise ValueError("PiecewiseLinearFunction needs matching x, y with >= 2 points")
@@ -76,8 +80,6 @@ def make_function(fn):
 
 
 def eval_function(fn, t):
-    if fn["type"] == "Constant":
-        return float(fn["value"])
     return make_function(fn).calcValue(osim.Vector(1, float(t)))
 
 
