@@ -33,6 +33,12 @@ pub struct ForceWorkspace {
     pub(crate) muscles: Vec<Option<MuscleEvaluation>>,
     /// Tension (N) of each path actuator at the last evaluation.
     pub(crate) path_actuator_tensions: Vec<f64>,
+    /// Generalized force of each CoordinateLimitForce at the last evaluation.
+    pub(crate) limit_forces: Vec<f64>,
+    /// Record values of each bushing at the last evaluation.
+    pub(crate) bushing_records: Vec<[f64; 12]>,
+    /// Tension (N) of each ligament at the last evaluation.
+    pub(crate) ligament_tensions: Vec<f64>,
     used_paths: Vec<usize>,
 }
 
@@ -46,6 +52,7 @@ impl ForceWorkspace {
             .iter()
             .map(|m| m.path)
             .chain(forces.path_actuators.iter().map(|a| a.path))
+            .chain(forces.ligaments.iter().filter_map(|l| l.path))
             .collect();
         used_paths.sort_unstable();
         used_paths.dedup();
@@ -64,6 +71,9 @@ impl ForceWorkspace {
             controls: vec![0.0; forces.num_controls()],
             muscles: vec![None; forces.muscles.len()],
             path_actuator_tensions: vec![0.0; forces.path_actuators.len()],
+            limit_forces: vec![0.0; forces.limits.len()],
+            bushing_records: vec![[0.0; 12]; forces.bushings.len()],
+            ligament_tensions: vec![0.0; forces.ligaments.len()],
             used_paths,
         }
     }
@@ -198,6 +208,56 @@ impl ModelForces<'_> {
             if a.applies_force {
                 apply_path_tension(model, ws, a.path, tension, input.transforms, out)
                     .map_err(|e| path_error(&a.name, t, e))?;
+            }
+        }
+        // ---- ligaments ---------------------------------------------------------------------
+        for (k, l) in set.ligaments.iter().enumerate() {
+            let p = l.path.unwrap_or(usize::MAX);
+            let tension = if l.applies_force {
+                l.model.tension(ws.lengths[p])
+            } else {
+                0.0
+            };
+            ws.ligament_tensions[k] = tension;
+            if l.applies_force {
+                apply_path_tension(model, ws, p, tension, input.transforms, out)
+                    .map_err(|e| path_error(l.model.name(), t, e))?;
+            }
+        }
+
+        // ---- coordinate forces --------------------------------------------------------------
+        for (k, l) in set.limits.iter().enumerate() {
+            let (q, qdot) = (input.q[l.model.q_index()], input.u[l.model.u_index()]);
+            if !l.applies_force {
+                ws.limit_forces[k] = 0.0;
+                if let Some(i) = l.slot {
+                    out.zdot[i] = 0.0;
+                }
+                continue;
+            }
+            let f = l.model.generalized_force(q, qdot);
+            ws.limit_forces[k] = f;
+            out.mobility_forces[l.model.u_index()] += f;
+            if let Some(i) = l.slot {
+                out.zdot[i] = l.model.dissipated_power(q, qdot);
+            }
+        }
+        for x in set.expressions.iter().filter(|x| x.applies_force) {
+            let (q, qdot) = (input.q[x.model.q_index], input.u[x.model.u_index]);
+            out.mobility_forces[x.model.u_index] += x.model.generalized_force(q, qdot);
+        }
+        for a in set.coordinate_actuators.iter().filter(|a| a.applies_force) {
+            let control = a.slot.map_or(0.0, |c| ws.controls[c]);
+            out.mobility_forces[a.model.u_index()] += a.model.generalized_force(control);
+        }
+
+        // ---- bushings -----------------------------------------------------------------------
+        for (k, b) in set.bushings.iter().enumerate() {
+            if b.applies_force {
+                let loads = b.model.apply(&ws.poses, &ws.velocities, out.body_forces);
+                ws.bushing_records[k] = loads.record_values();
+            } else {
+                ws.bushing_records[k] = [0.0; 12];
             }
         }
         Ok(())

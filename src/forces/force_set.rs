@@ -4,6 +4,11 @@
 use handsim_muscle::Millard2012Muscle;
 use handsim_osim::{ForceKind, Model as OsimModel};
 
+use super::bushing::FunctionBasedBushing;
+use super::coordinate_actuator::CoordinateActuator;
+use super::coordinate_limit::CoordinateLimit;
+use super::expression::ExpressionCoordinateForce;
+use super::ligament::Ligament;
 use super::muscle::{millard_parameters, MuscleForce};
 use super::path_actuator::PathActuatorForce;
 use crate::Model;
@@ -33,7 +38,21 @@ pub enum ForceSetError {
 }
 
 fn extra_supported() -> &'static str {
-    ""
+    ", CoordinateLimitForce, FunctionBasedBushingForce, ExpressionBasedCoordinateForce, \
+     CoordinateActuator, Ligament"
+}
+
+/// A force with its `appliesForce` flag and its slot (control or auxiliary state) if any.
+#[derive(Debug)]
+pub struct Element<T> {
+    /// The element model.
+    pub model: T,
+    /// `appliesForce`.
+    pub applies_force: bool,
+    /// Control slot (actuators) or auxiliary-state slot (a limit force's dissipated energy).
+    pub slot: Option<usize>,
+    /// Path index (ligaments).
+    pub path: Option<usize>,
 }
 
 /// One actuator's slot in the control vector (OpenSim's order: actuators in ForceSet order,
@@ -62,6 +81,11 @@ pub struct ForceSetOptions {
 pub struct ForceSet {
     pub(crate) muscles: Vec<MuscleForce>,
     pub(crate) path_actuators: Vec<PathActuatorForce>,
+    pub(crate) limits: Vec<Element<CoordinateLimit>>,
+    pub(crate) bushings: Vec<Element<FunctionBasedBushing>>,
+    pub(crate) expressions: Vec<Element<ExpressionCoordinateForce>>,
+    pub(crate) coordinate_actuators: Vec<Element<CoordinateActuator>>,
+    pub(crate) ligaments: Vec<Element<Ligament>>,
     pub(crate) actuators: Vec<ActuatorSlot>,
     pub(crate) state_names: Vec<String>,
     pub(crate) skipped: Vec<String>,
@@ -78,6 +102,11 @@ impl ForceSet {
         let mut set = ForceSet {
             muscles: vec![],
             path_actuators: vec![],
+            limits: vec![],
+            bushings: vec![],
+            expressions: vec![],
+            coordinate_actuators: vec![],
+            ligaments: vec![],
             actuators: vec![],
             state_names: vec![],
             skipped: vec![],
@@ -133,6 +162,64 @@ impl ForceSet {
                         optimal_force: a.actuator.optimal_force,
                     });
                 }
+                ForceKind::CoordinateActuator(a) => {
+                    let c = &model.coordinates()[a.coordinate];
+                    set.coordinate_actuators.push(Element {
+                        model: CoordinateActuator::new(&f.name, a, c)
+                            .map_err(|e| invalid(e.to_string()))?,
+                        applies_force: f.applies_force,
+                        slot: Some(control),
+                        path: None,
+                    });
+                }
+                ForceKind::CoordinateLimit(l) => {
+                    let c = &model.coordinates()[l.coordinate];
+                    let (m, warnings) =
+                        CoordinateLimit::new(&f.name, l, c).map_err(|e| invalid(e.to_string()))?;
+                    set.warnings.extend(warnings);
+                    let slot = m.computes_dissipation_energy().then(|| {
+                        set.state_names
+                            .push(format!("/forceset/{}/dissipatedEnergy", f.name));
+                        set.state_names.len() - 1
+                    });
+                    set.limits.push(Element {
+                        model: m,
+                        applies_force: f.applies_force,
+                        slot,
+                        path: None,
+                    });
+                    continue;
+                }
+                ForceKind::FunctionBasedBushing(b) => {
+                    set.bushings.push(Element {
+                        model: FunctionBasedBushing::new(&f.name, b, osim, model)
+                            .map_err(|e| invalid(e.to_string()))?,
+                        applies_force: f.applies_force,
+                        slot: None,
+                        path: None,
+                    });
+                    continue;
+                }
+                ForceKind::ExpressionBasedCoordinate(x) => {
+                    let c = &model.coordinates()[x.coordinate];
+                    set.expressions.push(Element {
+                        model: ExpressionCoordinateForce::new(&f.name, x, c)
+                            .map_err(|e| invalid(e.to_string()))?,
+                        applies_force: f.applies_force,
+                        slot: None,
+                        path: None,
+                    });
+                    continue;
+                }
+                ForceKind::Ligament(l) => {
+                    set.ligaments.push(Element {
+                        model: Ligament::new(&f.name, l).map_err(|e| invalid(e.to_string()))?,
+                        applies_force: f.applies_force,
+                        slot: None,
+                        path: Some(path_of()?),
+                    });
+                    continue;
+                }
                 _ => {
                     unsupported.push(format!("{} ({})", f.name, f.type_name()));
                     continue;
@@ -185,6 +272,18 @@ impl ForceSet {
     /// Forces left out (with `allow_unsupported`), as `name (Type)`.
     pub fn skipped(&self) -> &[String] {
         &self.skipped
+    }
+    /// The CoordinateLimitForces.
+    pub fn coordinate_limits(&self) -> &[Element<CoordinateLimit>] {
+        &self.limits
+    }
+    /// The FunctionBasedBushingForces.
+    pub fn bushings(&self) -> &[Element<FunctionBasedBushing>] {
+        &self.bushings
+    }
+    /// The Ligaments.
+    pub fn ligaments(&self) -> &[Element<Ligament>] {
+        &self.ligaments
     }
     /// Warnings found while building (e.g. suspicious units).
     pub fn warnings(&self) -> &[String] {
