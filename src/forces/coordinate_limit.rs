@@ -254,13 +254,17 @@ const RANGE_MATCH: f64 = 0.01;
 /// Warnings about the units of a `CoordinateLimitForce`'s numbers. The force is built exactly
 /// as OpenSim builds it in every case; these only point at likely modelling mistakes.
 ///
-/// * **Rotational coordinate, radians typed into the degree fields.** Warned when every
-///   non-zero limit lies within ±2π, and at least one limit, read as radians, equals the
-///   coordinate's range end on its side (within 1 % of the range span) while, read as
-///   degrees (as OpenSim reads it), it does not. Rationale: limits are normally placed at or
-///   just inside the range ends, and a modeller converting a model by hand copies the range
-///   values in radians; a limit in degrees that equals the range end in radians would be a
-///   stop within a few degrees of zero, which is almost never intended.
+/// * **Rotational coordinate, radians typed into the degree fields.** Warned when both limits
+///   lie within ±2π (not both 0) and either
+///   (a) a limit read as radians equals the coordinate's range end on its side (within 1 % of
+///   the range span) while read as degrees (as OpenSim reads it) it does not, or
+///   (b) the free interval [lower, upper] read as degrees spans less than 10 % of the range
+///   while read as radians it spans at least 25 % of it and lies within the range widened by
+///   half its span on each side.
+///   Rationale: limits are normally placed at or a little inside the range ends; a modeller
+///   converting a model by hand copies them in radians, and read as degrees such numbers put
+///   both stops within a few degrees of zero, which is almost never intended. Degree values
+///   of real limits (MoBL: 14°…190°) exceed 2π and never trigger it.
 /// * **Coupled coordinate, degrees where OpenSim reads radians.** Warned when a limit or the
 ///   transition exceeds 2π in magnitude: OpenSim uses the numbers unconverted for Coupled
 ///   coordinates (trap 10), so such values are hundreds of radians.
@@ -286,11 +290,17 @@ pub fn unit_warnings(
             let near = |a: f64, b: f64| span > 0.0 && (a - b).abs() <= RANGE_MATCH * span;
             let radians_match = (up != 0.0 && near(up, rmax)) || (lo != 0.0 && near(lo, rmin));
             let degrees_match = near(w * up, rmax) || near(w * lo, rmin);
-            if small && radians_match && !degrees_match {
+            let (width, margin) = ((up - lo).abs(), 0.5 * span);
+            let radians_fill = span > 0.0
+                && w * width < 0.1 * span
+                && width >= 0.25 * span
+                && lo.min(up) >= rmin - margin
+                && lo.max(up) <= rmax + margin;
+            if small && ((radians_match && !degrees_match) || radians_fill) {
                 out.push(format!(
                     "CoordinateLimitForce '{name}': limits [{lo}, {up}] on Rotational \
-                     coordinate '{}' look like radians (they match its range [{rmin}, {rmax}] \
-                     rad), but OpenSim reads them as degrees: the limits used are [{}, {}] rad, \
+                     coordinate '{}' look like radians (its range is [{rmin}, {rmax}] rad), \
+                     but OpenSim reads them as degrees: the limits used are [{}, {}] rad, \
                      stiffnesses and damping are multiplied by 180/π",
                     coordinate.name,
                     w * lo,
@@ -419,6 +429,14 @@ mod tests {
         let (_, warn) = CoordinateLimit::new("f", &element(-1.2217, 1.2217, 0.1, 0.0), &c).unwrap();
         assert_eq!(warn.len(), 1);
         assert!(warn[0].contains("look like radians"), "{warn:?}");
+        // ARMS wrist ligament values (radians, limits inside the range) on a Rotational
+        // coordinate, and its 3.316 "damping" stops: the first warns (rule b).
+        let (_, warn) =
+            CoordinateLimit::new("f", &element(-1.0472, 1.0472, 1.62, 0.0), &c).unwrap();
+        assert_eq!(warn.len(), 1, "{warn:?}");
+        // Small legitimate degree limits far from the radian reading: no warning.
+        let (_, warn) = CoordinateLimit::new("f", &element(-5.0, 5.0, 1.0, 0.0), &c).unwrap();
+        assert!(warn.is_empty(), "{warn:?}");
         // Proper degrees: no warning.
         let (_, warn) = CoordinateLimit::new("f", &element(-60.0, 60.0, 5.0, 0.0), &c).unwrap();
         assert!(warn.is_empty());
