@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """OpenSim 4.6 reference for a passive tenodesis-style forward simulation of ARMS
-(tests/reference/forward/tenodesis_passive.setup.json; tasks.md section 4, hold shortened to 0.5 s).
+(tests/reference/forward/tenodesis_passive.setup.json; after tasks.md section 4, shortened:
+hold until 0.5 s, smooth StepFunction to -60 deg at 4 s).
 
 EXPENSIVE: the run is stiffness-limited (RungeKuttaMerson takes ~30,000 steps per simulated second
-whatever the accuracy), ≈200,000 steps, ≈40 min CPU on this machine.
+whatever the accuracy), ≈120,000 steps, ≈25 min CPU on this machine.
 
 Writes into tests/reference/forward/:
   tenodesis_passive.states.sto   Manager.getStatesTable() (one row per accepted internal step plus
