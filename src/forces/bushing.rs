@@ -623,6 +623,30 @@ mod tests {
     }
 
     #[test]
+    fn loads_on_ground_are_dropped() {
+        let mut b = bushing(nonlinear(), [0.0; 6]);
+        b.frame1.pose = 0;
+        let x = [
+            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3, -0.05, 0.2, 0.01, 0.0, -0.02,
+        ];
+        let p = poses(&x);
+        let vel = vec![BodyVelocity::default(); 3];
+        let mut body_forces = vec![0.0; 12];
+        let loads = b.apply(&p, &vel, &mut body_forces);
+        // Slot 0 (pose 1) untouched; slot 1 (pose 2) gets the load on frame 2, with the moment
+        // shifted from the frame origin to the body origin.
+        assert!(body_forces[..6].iter().all(|&v| v == 0.0));
+        let f = loads.force_on_frame2;
+        assert_eq!(body_forces[9..12], *f.as_slice());
+        let offset = p[2].rotation * Vector3::new(-0.02, 0.01, 0.04);
+        let torque = loads.moment_on_frame2 + offset.cross(&f);
+        for k in 0..3 {
+            assert!((body_forces[6 + k] - torque[k]).abs() < 1e-15);
+        }
+        assert!(loads.force_on_frame1.norm() > 0.0);
+    }
+
+    #[test]
     fn body_fixed_xyz_inverts_simbody_rotation() {
         for a in [[0.1, 0.2, 0.3], [-1.0, 0.5, 2.5], [0.3, -1.2, -0.7]] {
             let r = body_xyz_rotation(a);

@@ -38,7 +38,7 @@ Writes into tests/reference/passive/:
   pendulum.osim          that model as OpenSim prints it, expressions put back as written
                          (with their whitespace).
 
-Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/passive_forces.py      (about 10 s)
+Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/passive_forces.py      (about 3 s CPU, 6 s wall)
 Env:  HANDSIM_SHARED_MODELS (default <repo>/../shared/models); a missing model skips its
       section with a loud SKIPPED line (the section is then null).
 Output is deterministic: sorted keys, floats by repr, seed 20261213.
