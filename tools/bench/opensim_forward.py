@@ -45,7 +45,10 @@ def main():
     tf = arg("--final-time")
     with tempfile.TemporaryDirectory() as tmp:
         log = fc.LogCounters(os.path.join(tmp, "opensim.log"))
-        _, manager, _, info = fc.run(setup, None if tf is None else float(tf), log)
+        try:
+            _, manager, _, info = fc.run(setup, None if tf is None else float(tf), log)
+        except (ValueError, RuntimeError) as e:
+            raise SystemExit(f"opensim_forward.py: OpenSim run failed: {e}")
         table = manager.getStatesTable()
         info["rows"] = table.getNumRows()
         if arg("--states"):

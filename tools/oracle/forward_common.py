@@ -44,6 +44,9 @@ def load_setup(path):
         s = json.load(f)
     if s.get("schema") != SCHEMA:
         raise ValueError(f"{path}: schema must be {SCHEMA!r}, got {s.get('schema')!r}")
+    missing = {"model", "integrator", "accuracy", "initial_time", "final_time"} - set(s)
+    if missing:
+        raise ValueError(f"{path}: missing keys {sorted(missing)}")
     unknown = set(s) - KNOWN_KEYS
     if unknown:
         raise ValueError(f"{path}: unknown keys {sorted(unknown)}")
