@@ -424,6 +424,7 @@ mod tests {
 
     #[test]
     fn radians_in_degree_fields_warn() {
+        use std::f64::consts::FRAC_PI_3;
         // Range in radians copied into a Rotational coordinate's degree fields.
         let c = coordinate(MotionType::Rotational, [-1.2217, 1.2217]);
         let (_, warn) = CoordinateLimit::new("f", &element(-1.2217, 1.2217, 0.1, 0.0), &c).unwrap();
@@ -432,7 +433,7 @@ mod tests {
         // ARMS wrist ligament values (radians, limits inside the range) on a Rotational
         // coordinate, and its 3.316 "damping" stops: the first warns (rule b).
         let (_, warn) =
-            CoordinateLimit::new("f", &element(-1.0472, 1.0472, 1.62, 0.0), &c).unwrap();
+            CoordinateLimit::new("f", &element(-FRAC_PI_3, FRAC_PI_3, 1.62, 0.0), &c).unwrap();
         assert_eq!(warn.len(), 1, "{warn:?}");
         // Small legitimate degree limits far from the radian reading: no warning.
         let (_, warn) = CoordinateLimit::new("f", &element(-5.0, 5.0, 1.0, 0.0), &c).unwrap();
