@@ -430,8 +430,8 @@ mod tests {
         let (_, warn) = CoordinateLimit::new("f", &element(-1.2217, 1.2217, 0.1, 0.0), &c).unwrap();
         assert_eq!(warn.len(), 1);
         assert!(warn[0].contains("look like radians"), "{warn:?}");
-        // ARMS wrist ligament values (radians, limits inside the range) on a Rotational
-        // coordinate, and its 3.316 "damping" stops: the first warns (rule b).
+        // ARMS's flexion_ligaments values (radians, limits inside the range) on a Rotational
+        // coordinate warn by rule (b).
         let (_, warn) =
             CoordinateLimit::new("f", &element(-FRAC_PI_3, FRAC_PI_3, 1.62, 0.0), &c).unwrap();
         assert_eq!(warn.len(), 1, "{warn:?}");
