@@ -180,7 +180,8 @@ impl Forward {
     /// OpenSim's initial state at `time`: the assembled `posture` (a [`State`] whose q/u are
     /// set and assembled by the caller, e.g. `State::new` + `State::assemble` = `initSystem`),
     /// muscle activations = `activations[k]` (ForceSet muscle order; `None` ⇒ each muscle's
-    /// `default_activation`), fibre lengths = the static equilibrium at those activations and
+    /// `default_activation`), clamped to `[minimum_activation, 1]` as OpenSim's
+    /// `setActivation` does, fibre lengths = the static equilibrium at those activations and
     /// the posture's path lengths when `equilibrate` (ForwardTool's `equilibrateMuscles`),
     /// else `default_fiber_length` clamped to the minimum. A muscle that ignores activation
     /// dynamics is equilibrated at its control at `time` (its activation is its excitation).
@@ -214,7 +215,9 @@ impl Forward {
                     .unwrap_or(p.default_activation)
             };
             if let Some(i) = m.activation_state {
-                z[i] = a;
+                // OpenSim's setActivation clamps to [minimum_activation, 1]: a default of 0
+                // starts the state at the minimum.
+                z[i] = m.model.clamp_activation(a);
             }
             if let Some(i) = m.fiber_length_state {
                 z[i] = if equilibrate {
@@ -235,8 +238,9 @@ impl Forward {
         }
         Ok(InitialState {
             time,
-            q: posture.q().to_vec(),
-            u: posture.u().to_vec(),
+            // System layout (the getters give coordinate order).
+            q: posture.q.clone(),
+            u: posture.u.clone(),
             z,
         })
     }
