@@ -1,0 +1,314 @@
+//! Forward dynamics of the ARMS hand model vs OpenSim 4.6 (references from
+//! `tools/oracle/forward_active.py`, `forward_reactions.py`, `forward_tenodesis.py`; setups in
+//! `tests/reference/forward/*.setup.json`, read by both sides).
+//!
+//! * (c) `active_short`: 0.15 s with constant excitations (FDS/FDP 0.3, EDC 0.1, wrist muscles
+//!   0.2), wrist flexion and the 12 finger flexion DOFs free, the rest locked; RK-Merson at 1e-4.
+//!   Every coordinate, interpolated linearly in time at OpenSim's (decimated) rows, within 0.1° RMS
+//!   and 0.5° max of OpenSim (the issue's bound); muscle states within 1e-3 (activation) and
+//!   1e-5 m (fibre length). Measured: ≤ 1.7e-6° RMS, 8.2e-6° max; 3969 vs 3971 steps.
+//! * (d) reactions: ARMS patched with `dynamometer_snippet.xml` (massless dynamometer welded to
+//!   thirdmc, massless thumb-tip body welded to distal_thumb and held to ground by the
+//!   WeldConstraint `pinch_hold`, a 10 g probe welded to 3proxph) at 10 recorded states with
+//!   muscles active: weld-joint reactions on child and parent (moment about the joint frame
+//!   origin, force; ground frame) and the WeldConstraint's record values within 1e-6 relative of
+//!   the largest component of that load (+1e-9 absolute).
+//! * (b) `tenodesis_passive`: see `tenodesis_passive_matches_opensim` (opt-in, long).
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use handsim::dynamics::report::state_labels;
+use handsim::dynamics::{shift_load, ConstantControls, ForwardResult, ForwardSetup, InitialState};
+use handsim::forces::ForceSetOptions;
+use handsim::simbody::BodyRef;
+use serde_json::Value;
+
+fn forward_dir() -> std::path::PathBuf {
+    handsim_testdata::repo_root().join("tests/reference/forward")
+}
+
+/// Columns of an `.sto` as (labels, times, rows).
+fn read_sto(path: &Path) -> (Vec<String>, Vec<f64>, Vec<Vec<f64>>) {
+    let t = handsim_storage::read_file(path).unwrap();
+    let rows = (0..t.num_rows())
+        .map(|i| t.row(i).unwrap().to_vec())
+        .collect();
+    (t.labels().to_vec(), t.times().to_vec(), rows)
+}
+
+fn interp(ts: &[f64], ys: &[f64], t: f64) -> f64 {
+    let k = ts.partition_point(|&x| x < t);
+    if k == 0 {
+        return ys[0];
+    }
+    if k >= ts.len() {
+        return ys[ys.len() - 1];
+    }
+    let (t0, t1) = (ts[k - 1], ts[k]);
+    let w = if t1 > t0 { (t - t0) / (t1 - t0) } else { 1.0 };
+    ys[k - 1] + w * (ys[k] - ys[k - 1])
+}
+
+/// Per-label worst (rms, max) difference of our trajectory against OpenSim's rows.
+fn compare_states(
+    run: &handsim::dynamics::PreparedRun,
+    result: &ForwardResult,
+    sto: &Path,
+) -> BTreeMap<String, (f64, f64)> {
+    let labels = state_labels(&run.osim, &run.model, &run.forces);
+    let ts: Vec<f64> = result.rows.iter().map(|r| r.time).collect();
+    let nc = run.model.coordinates().len();
+    let series = |li: usize| -> Vec<f64> {
+        result
+            .rows
+            .iter()
+            .map(|r| {
+                if li < 2 * nc {
+                    if li % 2 == 0 {
+                        r.q[li / 2]
+                    } else {
+                        r.u[li / 2]
+                    }
+                } else {
+                    r.z[li - 2 * nc]
+                }
+            })
+            .collect()
+    };
+    let (os_labels, os_t, os_rows) = read_sto(sto);
+    let mut out = BTreeMap::new();
+    for (j, l) in os_labels.iter().enumerate() {
+        let li = labels
+            .iter()
+            .position(|x| x == l)
+            .unwrap_or_else(|| panic!("OpenSim column {l} has no handsim state"));
+        let ys = series(li);
+        let (mut sum, mut max) = (0.0, 0.0f64);
+        for (k, &t) in os_t.iter().enumerate() {
+            let d = interp(&ts, &ys, t) - os_rows[k][j];
+            sum += d * d;
+            max = max.max(d.abs());
+        }
+        out.insert(l.clone(), ((sum / os_t.len() as f64).sqrt(), max));
+    }
+    out
+}
+
+fn check_trajectory(name: &str, worst: &BTreeMap<String, (f64, f64)>) {
+    let deg = 180.0 / std::f64::consts::PI;
+    let mut coord = (0.0f64, 0.0f64, String::new());
+    let mut act = (0.0f64, String::new());
+    let mut fib = (0.0f64, String::new());
+    for (l, &(rms, max)) in worst {
+        if l.ends_with("/value") {
+            assert!(
+                rms * deg <= 0.1 && max * deg <= 0.5,
+                "{name}: {l}: {:.3e}° RMS, {:.3e}° max (bounds 0.1°, 0.5°)",
+                rms * deg,
+                max * deg
+            );
+            if max > coord.1 {
+                coord = (rms, max, l.clone());
+            }
+        } else if l.ends_with("/activation") {
+            assert!(max <= 1e-3, "{name}: {l}: {max:e}");
+            if max > act.0 {
+                act = (max, l.clone());
+            }
+        } else if l.ends_with("/fiber_length") {
+            assert!(max <= 1e-5, "{name}: {l}: {max:e} m");
+            if max > fib.0 {
+                fib = (max, l.clone());
+            }
+        }
+    }
+    eprintln!(
+        "{name}: worst coordinate {:.3e}° RMS / {:.3e}° max ({}); activation {:.3e} ({}); \
+         fibre length {:.3e} m ({})",
+        coord.0 * deg,
+        coord.1 * deg,
+        coord.2,
+        act.0,
+        act.1,
+        fib.0,
+        fib.1
+    );
+}
+
+#[test]
+fn active_short_run_matches_opensim() {
+    let Some(models) = handsim_testdata::shared_models() else {
+        eprintln!("SKIP: ../shared/models not found (set HANDSIM_SHARED_MODELS); test not run");
+        return;
+    };
+    let dir = forward_dir();
+    let setup = ForwardSetup::from_file(dir.join("active_short.setup.json")).unwrap();
+    let run = setup.prepare(&models).unwrap();
+    let result = run
+        .forward
+        .run(&run.initial, &run.controls, &run.options, &mut |_| {})
+        .unwrap();
+    let summary: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("active_short.summary.json")).unwrap(),
+    )
+    .unwrap();
+    let os_steps = summary["run"]["steps_taken"].as_u64().unwrap();
+    eprintln!(
+        "active_short: handsim {} steps ({} attempts), OpenSim {os_steps} ({})",
+        result.stats.steps, result.stats.attempts, summary["run"]["steps_attempted"]
+    );
+    assert!((result.stats.steps as f64 - os_steps as f64).abs() <= 0.05 * os_steps as f64);
+    let worst = compare_states(&run, &result, &dir.join("active_short.states.sto"));
+    check_trajectory("active_short", &worst);
+}
+
+/// The snippet's rule: each section's inner text goes before the last `</objects>` preceding
+/// the model's first `</Section>`.
+fn patch_model_text(model: &str, snippet: &str) -> String {
+    let mut text = model.to_string();
+    for sec in ["BodySet", "JointSet", "ConstraintSet"] {
+        let (open, close) = (format!("<{sec}>"), format!("</{sec}>"));
+        let a = snippet.find(&open).expect("snippet section") + open.len();
+        let b = a + snippet[a..].find(&close).expect("snippet section end");
+        let end = text.find(&close).expect("model section");
+        let pos = text[..end].rfind("</objects>").expect("model objects");
+        text.insert_str(pos, &snippet[a..b]);
+    }
+    text
+}
+
+fn arr3(v: &Value) -> [f64; 3] {
+    let a: Vec<f64> = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    [a[0], a[1], a[2]]
+}
+
+#[test]
+fn weld_reactions_match_opensim() {
+    let Some(arms) = handsim_testdata::shared_model("arms/Hand_Wrist_Model_for_development.osim")
+    else {
+        eprintln!("SKIP: ARMS model not found (set HANDSIM_SHARED_MODELS); test not run");
+        return;
+    };
+    let dir = forward_dir();
+    let reference: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("reactions.json")).unwrap())
+            .unwrap();
+    let text = patch_model_text(
+        &std::fs::read_to_string(&arms).unwrap(),
+        &std::fs::read_to_string(dir.join("dynamometer_snippet.xml")).unwrap(),
+    );
+    // Geometry paths are relative to the model's folder: read it as if it were there.
+    let osim = handsim::osim::read_str(
+        &text,
+        &arms.with_file_name("patched.osim").display().to_string(),
+        &Default::default(),
+    )
+    .unwrap()
+    .model;
+    // initSystem at the pinch posture the weld constraint was made for (as the oracle does).
+    let setup = ForwardSetup::from_json(
+        &format!(
+            r#"{{"schema": "handsim-forward-setup-1", "model": {:?}, "integrator": "RungeKuttaMerson",
+                "accuracy": 1e-5, "initial_time": 0, "final_time": 1, "initial_values": {}}}"#,
+            arms.display().to_string(),
+            reference["pinch_posture"]
+        ),
+        "<reactions>",
+    )
+    .unwrap();
+    let mut osim = osim;
+    setup.apply(&mut osim).unwrap();
+    let run = setup
+        .prepare_model(osim, &ForceSetOptions::default())
+        .unwrap();
+    let model = &run.model;
+    let controls = ConstantControls::new(vec![0.0; run.forces.num_controls()]);
+    let pinch_hold = model
+        .constraints()
+        .iter()
+        .position(|c| c.name == "pinch_hold")
+        .expect("pinch_hold constraint");
+    let mut worst = (0.0f64, String::new());
+    let mut check = |what: String, ours: &[f64], os: &[f64]| {
+        let scale = os.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        for (a, b) in ours.iter().zip(os) {
+            let err = (a - b).abs();
+            let rel = err / scale.max(1e-300);
+            if scale > 0.0 && rel > worst.0 {
+                worst = (rel, what.clone());
+            }
+            assert!(
+                err <= 1e-9 + 1e-6 * scale,
+                "{what}: handsim {ours:?}, OpenSim {os:?}"
+            );
+        }
+    };
+    let states = reference["states"].as_array().unwrap();
+    for (k, s) in states.iter().enumerate() {
+        let mut st: InitialState = run.initial.clone();
+        st.time = s["time"].as_f64().unwrap();
+        for c in model.coordinates() {
+            st.q[c.q_index] = s["q"][&c.name].as_f64().unwrap();
+            st.u[c.u_index] = s["u"][&c.name].as_f64().unwrap();
+        }
+        for (i, n) in run.forces.state_names().iter().enumerate() {
+            st.z[i] = s["state"][n].as_f64().unwrap();
+        }
+        let r = run.forward.reactions(&st, &controls).unwrap();
+        for j in ["dynamometer_weld", "pinch_weld", "probe_weld"] {
+            let jr = &s["joints"][j];
+            let child = j.replace("_weld", "");
+            let child = if child == "pinch" {
+                "pinch_body".to_string()
+            } else {
+                child
+            };
+            let b = model.body_index(&child).unwrap();
+            let on_child = r.mobilizers[b];
+            let os_child = jr["reaction_on_child_in_ground"].clone();
+            let os = [arr3(&os_child["moment"]), arr3(&os_child["force"])].concat();
+            check(format!("state {k} {j} on child"), &on_child, &os);
+            // On the parent: the opposite load, about the parent frame's origin.
+            let neg: [f64; 6] = std::array::from_fn(|i| -on_child[i]);
+            let on_parent = shift_load(
+                neg,
+                arr3(&jr["child_frame_origin"]),
+                arr3(&jr["parent_frame_origin"]),
+            );
+            let os_parent = jr["reaction_on_parent_in_ground"].clone();
+            let os = [arr3(&os_parent["moment"]), arr3(&os_parent["force"])].concat();
+            check(format!("state {k} {j} on parent"), &on_parent, &os);
+        }
+        // WeldConstraint records: per body (ground, pinch_body) F then M, the negative of the
+        // load the constraint applies, in the ancestor (ground) frame about the body origin.
+        let cf = &r.constraints[pinch_hold];
+        let values: Vec<f64> = s["constraint"]["values"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let mut ours = vec![];
+        for body in [
+            BodyRef::Ground,
+            BodyRef::Body(model.body_index("pinch_body").unwrap()),
+        ] {
+            let i = cf.bodies.iter().position(|b| *b == body).unwrap();
+            let l = cf.body_forces[i];
+            ours.extend([-l[3], -l[4], -l[5], -l[0], -l[1], -l[2]]);
+        }
+        check(format!("state {k} pinch_hold records"), &ours, &values);
+    }
+    eprintln!(
+        "reactions: {} states, worst {:.3e} of the load's largest component ({})",
+        states.len(),
+        worst.0,
+        worst.1
+    );
+}
