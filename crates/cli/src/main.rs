@@ -10,12 +10,15 @@
 //!   Manager semantics (see [`forward`]).
 //! * `handsim bench paths --model M [--repeat N] [--threads T] [--compare-opensim]` — path
 //!   evaluation speed, and the ratio to OpenSim (see [`mod@bench`]).
+//! * `handsim bench forward --setup S.json [--final-time T] [--compare-opensim]` — a forward
+//!   run timed side by side with OpenSim (see [`bench_forward`]).
 //!
 //! Errors are printed as `error: <located message>` on stderr with exit code 2.
 #![warn(missing_docs)]
 
 mod analyze;
 mod bench;
+mod bench_forward;
 mod forward;
 mod inspect;
 
@@ -64,6 +67,9 @@ enum Command {
 enum BenchCommand {
     /// Path lengths, lengthening speeds and moment arms at one posture (vs OpenSim's time).
     Paths(bench::PathsArgs),
+    /// A forward setup run by handsim (and OpenSim with --compare-opensim): steps, CPU time,
+    /// ratio.
+    Forward(bench_forward::ForwardArgs),
 }
 
 fn main() -> ExitCode {
@@ -77,6 +83,7 @@ fn main() -> ExitCode {
         Command::Analyze(args) => analyze::run(&args),
         Command::Forward(args) => forward::run(&args),
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
+        Command::Bench(BenchCommand::Forward(args)) => bench_forward::run_forward(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
