@@ -8,8 +8,9 @@
 //! * `State::realize`: the same through `handsim::State`, which also converts poses and
 //!   evaluates every path (length, wrapping).
 //!
-//! Plain timing (no criterion): a warm-up, then fixed batches, best batch reported. q alternates
-//! between two postures 1e-6 rad apart so nothing is reused between evaluations.
+//! Plain timing (no criterion): a warm-up, then fixed batches, best batch reported; the two
+//! builds are measured alternately five times and each keeps its best. q alternates between two
+//! postures 1e-6 rad apart so nothing is reused between evaluations.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -24,7 +25,7 @@ fn time_per_call(mut f: impl FnMut(usize)) -> f64 {
     for r in 0..200 {
         f(r);
     }
-    let (batches, per_batch) = (7, 2000);
+    let (batches, per_batch) = (5, 500);
     let mut best = f64::INFINITY;
     for b in 0..batches {
         let start = Instant::now();
@@ -36,72 +37,102 @@ fn time_per_call(mut f: impl FnMut(usize)) -> f64 {
     best
 }
 
-fn bench_build(label: &str, osim: &handsim::osim::Model, native: bool) {
-    let model = Arc::new(
-        handsim::Model::build_with(
-            osim,
-            &BuildOptions {
-                native_mobilizers: native,
-            },
-        )
-        .expect("build"),
-    );
-    let nfb = model
-        .description()
-        .bodies
-        .iter()
-        .filter(|b| {
-            matches!(
-                b.mobilizer,
-                handsim::simbody::Mobilizer::FunctionBased { .. }
-            )
-        })
-        .count();
-    // A mid-range posture with nonzero speeds, in system layout.
-    let sys = System::build(model.description()).expect("system");
-    let mut st = sys.default_state().expect("state");
-    let (mut q, mut u) = (vec![0.0; model.nq()], vec![0.0; model.nu()]);
-    st.q(&mut q).expect("q");
-    for c in model.coordinates() {
-        q[c.q_index] = 0.5 * (c.range[0] + c.range[1]);
-        u[c.u_index] = 0.1;
-    }
-    let first = model.coordinates()[0].q_index;
-    let q0 = q[first];
-    let nb = sys.num_bodies();
-    let (mut xf, mut vel) = (vec![0.0; 12 * nb], vec![0.0; 6 * nb]);
-    let mut sink = 0.0;
-    let simbody = time_per_call(|r| {
-        q[first] = q0 + 1e-6 * ((r % 2) as f64);
-        st.set_q(&q).expect("set q");
-        st.set_u(&u).expect("set u");
-        sys.realize(&mut st, Stage::Velocity).expect("realize");
-        sys.body_transforms(&st, &mut xf).expect("transforms");
-        sys.body_velocities(&st, &mut vel).expect("velocities");
-        sink += xf[9] + vel[0];
-    });
+/// The two timed loops of one build; `measure` runs each once and returns (simbody, full) in
+/// seconds per call.
+struct Timed {
+    model: Arc<handsim::Model>,
+    sys: System,
+    st: handsim::simbody::State,
+    q: Vec<f64>,
+    u: Vec<f64>,
+    hs: handsim::State,
+    cq: Vec<f64>,
+    sink: f64,
+}
 
-    let mut hs = handsim::State::new(Arc::clone(&model)).expect("state");
-    let cq: Vec<f64> = model
-        .coordinates()
-        .iter()
-        .map(|c| 0.5 * (c.range[0] + c.range[1]))
-        .collect();
-    hs.set_all_q(&cq).expect("q");
-    hs.set_all_u(&vec![0.1; cq.len()]).expect("u");
-    let full = time_per_call(|r| {
-        hs.set_q(0, cq[0] + 1e-6 * ((r % 2) as f64));
-        hs.realize().expect("realize");
-        sink += hs.path_length(0);
-    });
-    println!(
-        "{label} {}: {nfb} FunctionBased of {nb} bodies: simbody set q,u + realize Velocity + \
-         read {:.1} µs; State::realize (with {} paths) {:.1} µs (checksum {sink:.3e})",
-        if native { "native   " } else { "FB-only  " },
-        simbody * 1e6,
-        model.paths().len(),
-        full * 1e6
-    );
+impl Timed {
+    fn new(osim: &handsim::osim::Model, native: bool) -> Timed {
+        let model = Arc::new(
+            handsim::Model::build_with(
+                osim,
+                &BuildOptions {
+                    native_mobilizers: native,
+                },
+            )
+            .expect("build"),
+        );
+        // A mid-range posture with nonzero speeds, in system layout.
+        let sys = System::build(model.description()).expect("system");
+        let st = sys.default_state().expect("state");
+        let (mut q, mut u) = (vec![0.0; model.nq()], vec![0.0; model.nu()]);
+        st.q(&mut q).expect("q");
+        for c in model.coordinates() {
+            q[c.q_index] = 0.5 * (c.range[0] + c.range[1]);
+            u[c.u_index] = 0.1;
+        }
+        let mut hs = handsim::State::new(Arc::clone(&model)).expect("state");
+        let cq: Vec<f64> = model
+            .coordinates()
+            .iter()
+            .map(|c| 0.5 * (c.range[0] + c.range[1]))
+            .collect();
+        hs.set_all_q(&cq).expect("q");
+        hs.set_all_u(&vec![0.1; cq.len()]).expect("u");
+        Timed {
+            model,
+            sys,
+            st,
+            q,
+            u,
+            hs,
+            cq,
+            sink: 0.0,
+        }
+    }
+
+    fn function_based(&self) -> usize {
+        self.model
+            .description()
+            .bodies
+            .iter()
+            .filter(|b| {
+                matches!(
+                    b.mobilizer,
+                    handsim::simbody::Mobilizer::FunctionBased { .. }
+                )
+            })
+            .count()
+    }
+
+    fn measure(&mut self) -> (f64, f64) {
+        let first = self.model.coordinates()[0].q_index;
+        let q0 = self.q[first];
+        let nb = self.sys.num_bodies();
+        let (mut xf, mut vel) = (vec![0.0; 12 * nb], vec![0.0; 6 * nb]);
+        let (sys, st, q, u, sink) = (
+            &self.sys,
+            &mut self.st,
+            &mut self.q,
+            &self.u,
+            &mut self.sink,
+        );
+        let simbody = time_per_call(|r| {
+            q[first] = q0 + 1e-6 * ((r % 2) as f64);
+            st.set_q(q).expect("set q");
+            st.set_u(u).expect("set u");
+            sys.realize(st, Stage::Velocity).expect("realize");
+            sys.body_transforms(st, &mut xf).expect("transforms");
+            sys.body_velocities(st, &mut vel).expect("velocities");
+            *sink += xf[9] + vel[0];
+        });
+        let (hs, cq0) = (&mut self.hs, self.cq[0]);
+        let full = time_per_call(|r| {
+            hs.set_q(0, cq0 + 1e-6 * ((r % 2) as f64));
+            hs.realize().expect("realize");
+            *sink += hs.path_length(0);
+        });
+        (simbody, full)
+    }
 }
 
 fn bench(label: &str, path: PathBuf) {
@@ -115,8 +146,29 @@ fn bench(label: &str, path: PathBuf) {
     let osim = handsim::osim::read(&path, &Default::default())
         .expect("model")
         .model;
-    bench_build(label, &osim, false);
-    bench_build(label, &osim, true);
+    // Alternate the two builds and keep each one's best round, so load from other processes
+    // hits both alike.
+    let mut builds = [Timed::new(&osim, false), Timed::new(&osim, true)];
+    let mut best = [(f64::INFINITY, f64::INFINITY); 2];
+    for _ in 0..5 {
+        for (b, t) in builds.iter_mut().zip(best.iter_mut()) {
+            let (s, f) = b.measure();
+            *t = (t.0.min(s), t.1.min(f));
+        }
+    }
+    for (k, (b, t)) in builds.iter().zip(best).enumerate() {
+        println!(
+            "{label} {}: {} FunctionBased of {} bodies: simbody set q,u + realize Velocity + \
+             read {:.1} µs; State::realize (with {} paths) {:.1} µs (checksum {:.3e})",
+            if k == 1 { "native " } else { "FB-only" },
+            b.function_based(),
+            b.sys.num_bodies(),
+            t.0 * 1e6,
+            b.model.paths().len(),
+            t.1 * 1e6,
+            b.sink
+        );
+    }
 }
 
 fn main() {
