@@ -43,6 +43,17 @@ pub enum SetupFunction {
         /// The value.
         value: f64,
     },
+    /// `StepFunction` (SimTK's quintic smooth step, constant outside the transition).
+    StepFunction {
+        /// Transition start (s).
+        start_time: f64,
+        /// Transition end (s), after the start.
+        end_time: f64,
+        /// Value before the transition.
+        start_value: f64,
+        /// Value after it.
+        end_value: f64,
+    },
 }
 
 impl SetupFunction {
@@ -54,6 +65,26 @@ impl SetupFunction {
             }
             SetupFunction::Constant { value } => {
                 Err(format!("Constant value {value} is not finite"))
+            }
+            SetupFunction::StepFunction {
+                start_time,
+                end_time,
+                start_value,
+                end_value,
+            } => {
+                let all = [*start_time, *end_time, *start_value, *end_value];
+                if all.iter().any(|v| !v.is_finite()) || end_time <= start_time {
+                    return Err(format!(
+                        "StepFunction needs finite values and end_time > start_time \
+                         (got {start_time} .. {end_time})"
+                    ));
+                }
+                Ok(Function::Step(handsim_functions::Step {
+                    start_time: *start_time,
+                    end_time: *end_time,
+                    start_value: *start_value,
+                    end_value: *end_value,
+                }))
             }
             SetupFunction::PiecewiseLinearFunction { x, y } => {
                 if x.len() != y.len() || x.len() < 2 {

@@ -213,6 +213,15 @@ fn setup_json(s: &ForwardSetup) -> serde_json::Value {
                 SetupFunction::PiecewiseLinearFunction { x, y } => {
                     serde_json::json!({"type": "PiecewiseLinearFunction", "x": x, "y": y})
                 }
+                SetupFunction::StepFunction {
+                    start_time,
+                    end_time,
+                    start_value,
+                    end_value,
+                } => serde_json::json!({
+                    "type": "StepFunction", "start_time": start_time, "end_time": end_time,
+                    "start_value": start_value, "end_value": end_value
+                }),
             };
             (k.clone(), v)
         })
