@@ -435,6 +435,14 @@ std::size_t system_add_ball(SimbodySystem& sys, std::size_t body1, rust::Slice<c
     return add_constraint(sys, c, enabled);
 }
 
+std::size_t system_add_constant_speed(SimbodySystem& sys, std::size_t body, std::int32_t u,
+                                      bool enabled) {
+    need(!sys.impl->finalized, "cannot add a constraint to a finalized system");
+    SimTK::Constraint::ConstantSpeed c(sys.impl->matter.updMobilizedBody(mobod_index(sys, body)),
+                                       SimTK::MobilizerUIndex(u), 0.0);
+    return add_constraint(sys, c, enabled);
+}
+
 std::size_t system_add_prescribed(SimbodySystem& sys, std::size_t body, std::int32_t q,
                                   std::size_t function, bool enabled) {
     need(!sys.impl->finalized, "cannot add a constraint to a finalized system");

@@ -97,6 +97,10 @@ std::size_t system_add_ball(SimbodySystem& sys, std::size_t body1, rust::Slice<c
                             std::size_t body2, rust::Slice<const double> p2, bool enabled);
 
 // Constraint::PrescribedMotion q(body, q) = f(t), f = table entry `function` (1 argument).
+// Constraint::ConstantSpeed: mobility `u` of `body`'s mobilizer held at speed 0 (a lock of a
+// coordinate whose speed is its time derivative).
+std::size_t system_add_constant_speed(SimbodySystem& sys, std::size_t body, std::int32_t u,
+                                      bool enabled);
 std::size_t system_add_prescribed(SimbodySystem& sys, std::size_t body, std::int32_t q,
                                   std::size_t function, bool enabled);
 

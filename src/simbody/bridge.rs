@@ -94,6 +94,12 @@ pub(crate) mod ffi {
             function: usize,
             enabled: bool,
         ) -> Result<usize>;
+        fn system_add_constant_speed(
+            sys: Pin<&mut SimbodySystem>,
+            body: usize,
+            u: i32,
+            enabled: bool,
+        ) -> Result<usize>;
         fn system_finalize(sys: Pin<&mut SimbodySystem>) -> Result<()>;
 
         fn system_num_bodies(sys: &SimbodySystem) -> usize;
