@@ -5,6 +5,7 @@
 //! Two measurements per build:
 //! * `simbody`: set q and u on the Simbody state, realize Stage::Velocity, read every body
 //!   transform and velocity (the multibody part of `State::realize`);
+//! * the same to Stage::Position only, transforms only (what path lengths need);
 //! * `State::realize`: the same through `handsim::State`, which also converts poses and
 //!   evaluates every path (length, wrapping).
 //!
@@ -104,7 +105,7 @@ impl Timed {
             .count()
     }
 
-    fn measure(&mut self) -> (f64, f64) {
+    fn measure(&mut self) -> (f64, f64, f64) {
         let first = self.model.coordinates()[0].q_index;
         let q0 = self.q[first];
         let nb = self.sys.num_bodies();
@@ -125,13 +126,20 @@ impl Timed {
             sys.body_velocities(st, &mut vel).expect("velocities");
             *sink += xf[9] + vel[0];
         });
+        let position = time_per_call(|r| {
+            q[first] = q0 + 1e-6 * ((r % 2) as f64);
+            st.set_q(q).expect("set q");
+            sys.realize(st, Stage::Position).expect("realize");
+            sys.body_transforms(st, &mut xf).expect("transforms");
+            *sink += xf[9];
+        });
         let (hs, cq0) = (&mut self.hs, self.cq[0]);
         let full = time_per_call(|r| {
             hs.set_q(0, cq0 + 1e-6 * ((r % 2) as f64));
             hs.realize().expect("realize");
             *sink += hs.path_length(0);
         });
-        (simbody, full)
+        (simbody, full, position)
     }
 }
 
@@ -149,21 +157,23 @@ fn bench(label: &str, path: PathBuf) {
     // Alternate the two builds and keep each one's best round, so load from other processes
     // hits both alike.
     let mut builds = [Timed::new(&osim, false), Timed::new(&osim, true)];
-    let mut best = [(f64::INFINITY, f64::INFINITY); 2];
+    let mut best = [(f64::INFINITY, f64::INFINITY, f64::INFINITY); 2];
     for _ in 0..5 {
         for (b, t) in builds.iter_mut().zip(best.iter_mut()) {
-            let (s, f) = b.measure();
-            *t = (t.0.min(s), t.1.min(f));
+            let (s, f, p) = b.measure();
+            *t = (t.0.min(s), t.1.min(f), t.2.min(p));
         }
     }
     for (k, (b, t)) in builds.iter().zip(best).enumerate() {
         println!(
             "{label} {}: {} FunctionBased of {} bodies: simbody set q,u + realize Velocity + \
-             read {:.1} µs; State::realize (with {} paths) {:.1} µs (checksum {:.3e})",
+             read {:.1} µs (set q + realize Position + read transforms {:.1} µs); \
+             State::realize (with {} paths) {:.1} µs (checksum {:.3e})",
             if k == 1 { "native " } else { "FB-only" },
             b.function_based(),
             b.sys.num_bodies(),
             t.0 * 1e6,
+            t.2 * 1e6,
             b.model.paths().len(),
             t.1 * 1e6,
             b.sink
