@@ -312,3 +312,49 @@ fn weld_reactions_match_opensim() {
         worst.1
     );
 }
+
+/// (b) Passive tenodesis-style run (`tenodesis_passive.setup.json`: all excitations 0,
+/// activations at their minimum, the 12 finger flexion DOFs free, every other hand DOF locked,
+/// wrist flexion prescribed: held at 60° flexion, then a smooth step to 60° extension) against
+/// OpenSim's run of the same setup (`forward_tenodesis.py`, expensive: ~40 min of OpenSim; its
+/// states are decimated to every 200th step). Coordinates within 0.1° RMS and 0.5° max at the
+/// same integrator accuracy (the setup's), activations within 1e-3, fibre lengths within 1e-5 m.
+/// It simulates ~1.2e5 integrator steps, so it is opt-in here; CI runs it in release mode
+/// (`cargo test --release --test forward_arms_opensim -- --ignored`, see `.ci/run`).
+#[test]
+#[ignore = "long (simulates the whole tenodesis run); CI runs it with --release --ignored"]
+fn tenodesis_passive_matches_opensim() {
+    let Some(models) = handsim_testdata::shared_models() else {
+        eprintln!("SKIP: ../shared/models not found (set HANDSIM_SHARED_MODELS); test not run");
+        return;
+    };
+    let dir = forward_dir();
+    let states = dir.join("tenodesis_passive.states.sto");
+    assert!(
+        states.is_file(),
+        "{} missing: run tools/oracle/forward_tenodesis.py (expensive) and commit it",
+        states.display()
+    );
+    let setup = ForwardSetup::from_file(dir.join("tenodesis_passive.setup.json")).unwrap();
+    let run = setup.prepare(&models).unwrap();
+    let mut options = run.options.clone();
+    options.record_forces = false;
+    let started = std::time::Instant::now();
+    let result = run
+        .forward
+        .run(&run.initial, &run.controls, &options, &mut |_| {})
+        .unwrap();
+    let summary: Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("tenodesis_passive.summary.json")).unwrap(),
+    )
+    .unwrap();
+    eprintln!(
+        "tenodesis_passive: handsim {} steps in {:.1} s wall; OpenSim {} steps ({})",
+        result.stats.steps,
+        started.elapsed().as_secs_f64(),
+        summary["run"]["steps_taken"],
+        summary["timing_not_reproducible"]["cpu_time_s"]
+    );
+    let worst = compare_states(&run, &result, &states);
+    check_trajectory("tenodesis_passive", &worst);
+}

@@ -28,7 +28,7 @@ use handsim_storage::{write_atomic, write_sto, Table};
 pub struct Args {
     /// A `handsim-forward-setup-1` JSON file (everything below except --out, --models-dir and
     /// the budgets is then taken from it).
-    #[arg(long, conflicts_with_all = ["model", "final_time"])]
+    #[arg(long, conflicts_with = "model")]
     pub setup: Option<PathBuf>,
     /// Where relative model paths of a setup are found (default: $HANDSIM_SHARED_MODELS or
     /// ../shared/models).
@@ -64,7 +64,7 @@ pub struct Args {
     /// Initial time (s).
     #[arg(long, default_value_t = 0.0)]
     pub initial_time: f64,
-    /// Final time (s).
+    /// Final time (s); with --setup, overrides the setup's (e.g. a short piece of a long run).
     #[arg(long, required_unless_present = "setup")]
     pub final_time: Option<f64>,
     /// Integrator accuracy (ForwardTool's default 1e-5).
@@ -246,7 +246,19 @@ fn setup_json(s: &ForwardSetup) -> serde_json::Value {
 pub fn run(args: &Args) -> Result<(), String> {
     let dir = models_dir(args);
     let setup = match (&args.setup, &args.model) {
-        (Some(s), _) => ForwardSetup::from_file(s).map_err(|e| e.to_string())?,
+        (Some(s), _) => {
+            let mut setup = ForwardSetup::from_file(s).map_err(|e| e.to_string())?;
+            if let Some(t) = args.final_time {
+                if t.is_nan() || t <= setup.initial_time {
+                    return Err(format!(
+                        "--final-time {t} must be after the setup's initial time {}",
+                        setup.initial_time
+                    ));
+                }
+                setup.final_time = t;
+            }
+            setup
+        }
         (None, Some(m)) => setup_from_flags(args, m)?,
         (None, None) => return Err("give --setup or --model".into()),
     };
