@@ -20,7 +20,11 @@
 //!
 //! Reversed joints need nothing more: Simbody's `Direction::Reverse` inverts the same forward
 //! X_FM(q), and the build applies A and B to the joint's own F and M before swapping them.
-//! Two exact cases are nevertheless left FunctionBased, see [`native_form`].
+//! Two exact cases are nevertheless left FunctionBased: a nonzero constant rotation *before*
+//! the coordinate rotations (Simbody's FunctionBased velocity leaves it out, OpenSim included, so
+//! the native form would differ from OpenSim; `tests/native_mobilizer_constant_rotation_trap.rs`)
+//! and a reversed joint with a constant translation (it would move the reversed mobilizer's M
+//! origin, where Simbody reports reaction loads).
 
 use handsim_functions::Function;
 use handsim_osim::SpatialTransform;
@@ -161,12 +165,14 @@ fn frame_with_z(z: [f64; 3]) -> Mat3 {
 /// (indices into the typed model's coordinates).
 ///
 /// Not converted although exactly a Pin/Universal in OpenSim's formula (`None`):
-/// * a nonzero constant rotation *before* the coordinate rotation(s): Simbody 3.7's
-///   FunctionBased mobilizer then reports body velocities (and a mass matrix) that are not
-///   those of its own X_FM(q) (measured on the finger's pip made Rot(0.3, â₁)·Rot(q, â₂)·…:
-///   ω off by 0.24 rad/s at u = 1; the native Pin agrees with finite differences of the
-///   positions). OpenSim builds the FunctionBased one, so handsim keeps it to stay equal to
-///   OpenSim. Constant rotations *after* them, and intercepts, agree to roundoff;
+/// * a nonzero constant rotation *before* the coordinate rotation(s): Simbody's FunctionBased
+///   mobilizer (3.7 here, 3.9 in OpenSim 4.6 alike) leaves it out of the velocity, so body
+///   velocities and the mass matrix are not those of its own X_FM(q) (finger pip made
+///   Rot(0.3, (1,1,0))·Rot(q, z): ω off by 0.26 rad/s at u = 1, same ω as without the constant;
+///   the native Pin agrees with finite differences of the positions;
+///   `tests/native_mobilizer_constant_rotation_trap.rs`). OpenSim builds the FunctionBased one,
+///   so handsim keeps it to stay equal to OpenSim. Constant rotations *after* them, and
+///   intercepts (the same axis), agree to roundoff;
 /// * a `reversed` joint (the graph maker turned it around) with a constant translation: the
 ///   translation would move the reversed mobilizer's M origin, where Simbody reports
 ///   reaction loads.
