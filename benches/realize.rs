@@ -9,6 +9,9 @@
 //! * `State::realize`: the same through `handsim::State`, which also converts poses and
 //!   evaluates every path (length, wrapping).
 //!
+//! A third line, `floor`, is not the model: its remaining two-coordinate FunctionBased joints are
+//! replaced by plain Universals, to show what native two-axis mobilizers could save.
+//!
 //! Plain timing (no criterion): a warm-up, then fixed batches, best batch reported; the two
 //! builds are measured alternately five times and each keeps its best. q alternates between two
 //! postures 1e-6 rad apart so nothing is reused between evaluations.
@@ -17,8 +20,10 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 
+use handsim::functions::Function;
 use handsim::model::native_mobilizer::BuildOptions;
-use handsim::simbody::{Stage, System};
+use handsim::osim::JointKind;
+use handsim::simbody::{Mobilizer, Stage, System};
 use handsim_testdata::shared_models_dir as models_dir;
 
 /// Best-of-batches time per call (s).
@@ -154,10 +159,33 @@ fn bench(label: &str, path: PathBuf) {
     let osim = handsim::osim::read(&path, &Default::default())
         .expect("model")
         .model;
-    // Alternate the two builds and keep each one's best round, so load from other processes
-    // hits both alike.
-    let mut builds = [Timed::new(&osim, false), Timed::new(&osim, true)];
-    let mut best = [(f64::INFINITY, f64::INFINITY, f64::INFINITY); 2];
+    // Alternate the builds and keep each one's best round, so load from other processes hits
+    // them alike. The third is a cost floor, not the model: every CustomJoint left
+    // FunctionBased with two coordinates becomes a Universal about its F frame's x and y
+    // (different kinematics, same tree), i.e. what a native two-axis mobilizer could cost.
+    let mut floor = osim.clone();
+    let probe = handsim::Model::build(&osim).expect("build");
+    for (d, b) in probe.description().bodies.iter().zip(probe.bodies()) {
+        let j = &mut floor.joints[b.joint];
+        if let (Mobilizer::FunctionBased { .. }, JointKind::Custom(st), [c0, c1]) =
+            (&d.mobilizer, &mut j.kind, &j.coordinates[..])
+        {
+            for (k, ax) in st.axes.iter_mut().enumerate() {
+                ax.axis = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]][k % 3];
+                (ax.coordinates, ax.function) = match k {
+                    0 => (vec![*c0], Function::linear(1.0, 0.0)),
+                    1 => (vec![*c1], Function::linear(1.0, 0.0)),
+                    _ => (vec![], Function::constant(0.0)),
+                };
+            }
+        }
+    }
+    let mut builds = [
+        Timed::new(&osim, false),
+        Timed::new(&osim, true),
+        Timed::new(&floor, true),
+    ];
+    let mut best = [(f64::INFINITY, f64::INFINITY, f64::INFINITY); 3];
     for _ in 0..5 {
         for (b, t) in builds.iter_mut().zip(best.iter_mut()) {
             let (s, f, p) = b.measure();
@@ -169,7 +197,7 @@ fn bench(label: &str, path: PathBuf) {
             "{label} {}: {} FunctionBased of {} bodies: simbody set q,u + realize Velocity + \
              read {:.1} µs (set q + realize Position + read transforms {:.1} µs); \
              State::realize (with {} paths) {:.1} µs (checksum {:.3e})",
-            if k == 1 { "native " } else { "FB-only" },
+            ["FB-only", "native ", "floor  "][k],
             b.function_based(),
             b.sys.num_bodies(),
             t.0 * 1e6,
