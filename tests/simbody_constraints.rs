@@ -313,3 +313,48 @@ fn constraints_disabled_by_default() {
     sys.realize(&mut st, Stage::Position).unwrap();
     assert_eq!(st.n_q_err(), 1);
 }
+
+/// ConstantSpeed (the model's lock of a u = q̇ coordinate): u₂ is projected to 0 and, under
+/// gravity, q₂ does not move over a simulated second (to roundoff: u̇₂ = 0 holds through the
+/// multiplier, 1e-12 rad allowed; measured 4e-15), while q₁ swings; no position-level row.
+#[test]
+fn constant_speed_lock_holds_the_coordinate_where_it_is() {
+    let desc = MultibodyDescription {
+        gravity: [0.0, -9.81, 0.0],
+        bodies: vec![link("a", BodyRef::Ground), link("b", BodyRef::Body(0))],
+        constraints: vec![ConstraintDescription {
+            name: "q2_lock".into(),
+            enabled: true,
+            kind: ConstraintKind::ConstantSpeed { coordinate: q2() },
+        }],
+    };
+    let sys = System::build(&desc).unwrap();
+    let mut st = sys.default_state().unwrap();
+    st.set_q(&[0.4, -0.35]).unwrap();
+    st.set_u(&[0.0, 2.0]).unwrap();
+    sys.realize(&mut st, Stage::Position).unwrap();
+    assert_eq!(st.n_q_err(), 0);
+    sys.realize(&mut st, Stage::Velocity).unwrap();
+    sys.project_u(&mut st, 1e-10).unwrap();
+    let (mut q, mut u) = ([0.0; 2], [0.0; 2]);
+    st.u(&mut u).unwrap();
+    assert!(u[1].abs() < 1e-12, "{u:?}");
+    let traj = handsim::simbody::simulate(
+        &sys,
+        &mut st,
+        &handsim::simbody::IntegratorSettings::manager(),
+        1.0,
+        &mut handsim::simbody::NoForce,
+    )
+    .unwrap();
+    st.q(&mut q).unwrap();
+    assert!(
+        (q[1] + 0.35).abs() < 1e-12,
+        "locked coordinate moved: {q:?}"
+    );
+    assert!(
+        (q[0] - 0.4).abs() > 0.1,
+        "free coordinate should swing: {q:?}"
+    );
+    assert!(traj.rows.iter().all(|r| (r.q[1] + 0.35).abs() < 1e-12));
+}

@@ -188,6 +188,14 @@ pub enum ConstraintKind {
         /// f(t) of one argument (time, s), with two derivatives.
         function: SharedFunction,
     },
+    /// `Constraint::ConstantSpeed` with speed 0: the coordinate's speed u is held at 0. For a
+    /// mobilizer whose u is q̇ (not Ball/Free) this locks q wherever the state has it, with one
+    /// trivial velocity-level row instead of PrescribedMotion's position-level row and its
+    /// time-function callbacks; `Model::build` uses it for OpenSim's coordinate locks.
+    ConstantSpeed {
+        /// The held coordinate.
+        coordinate: CoordinateRef,
+    },
 }
 
 impl std::fmt::Debug for ConstraintKind {
@@ -225,6 +233,10 @@ impl std::fmt::Debug for ConstraintKind {
                 .debug_struct("PrescribedMotion")
                 .field("coordinate", coordinate)
                 .finish_non_exhaustive(),
+            ConstraintKind::ConstantSpeed { coordinate } => f
+                .debug_struct("ConstantSpeed")
+                .field("coordinate", coordinate)
+                .finish(),
         }
     }
 }

@@ -20,11 +20,6 @@ pub trait AxisFunction: Send + Sync {
     fn max_derivative_order(&self) -> usize {
         2
     }
-    /// `Some(c)` if the function is the constant c (lets a lock be built as a cheaper
-    /// constraint).
-    fn constant_value(&self) -> Option<f64> {
-        None
-    }
 }
 
 /// A shared, thread-safe function handle as stored in a [`super::MultibodyDescription`].
@@ -37,9 +32,6 @@ pub struct ConstantFunction(pub f64);
 impl AxisFunction for ConstantFunction {
     fn value(&self, _x: &[f64]) -> f64 {
         self.0
-    }
-    fn constant_value(&self) -> Option<f64> {
-        Some(self.0)
     }
     fn derivative(&self, _components: &[usize], _x: &[f64]) -> f64 {
         0.0

@@ -225,12 +225,6 @@ fn mobilizer_nq(m: &Mobilizer) -> usize {
     }
 }
 
-/// Locks as `ConstantSpeed` constraints (default) unless `HANDSIM_LOCK_AS_PRESCRIBED_MOTION`
-/// is set (OpenSim's own construction, for comparisons).
-fn lock_as_speed() -> bool {
-    std::env::var_os("HANDSIM_LOCK_AS_PRESCRIBED_MOTION").is_none()
-}
-
 fn is_finite(a: &[f64]) -> bool {
     a.iter().all(|x| x.is_finite())
 }
@@ -429,29 +423,13 @@ impl System {
                     point2,
                     c.enabled,
                 ),
-                ConstraintKind::PrescribedMotion {
-                    coordinate,
-                    function,
-                } => {
+                ConstraintKind::PrescribedMotion { coordinate, .. } => {
                     let (b, q) = coord(*coordinate, &what)?;
-                    // A lock (constant q) on a mobilizer with u = q̇ is the velocity constraint
-                    // u = 0: q then never moves, with one trivial constraint row instead of
-                    // PrescribedMotion's q-level row and its time-function callbacks.
-                    let u_is_qdot = !matches!(
-                        desc.bodies[coordinate.body].mobilizer,
-                        Mobilizer::Ball | Mobilizer::Free
-                    );
-                    if function.constant_value().is_some() && u_is_qdot && lock_as_speed() {
-                        ffi::system_add_constant_speed(raw.pin_mut(), b, q, c.enabled)
-                    } else {
-                        ffi::system_add_prescribed(
-                            raw.pin_mut(),
-                            b,
-                            q,
-                            constraint_fns[i],
-                            c.enabled,
-                        )
-                    }
+                    ffi::system_add_prescribed(raw.pin_mut(), b, q, constraint_fns[i], c.enabled)
+                }
+                ConstraintKind::ConstantSpeed { coordinate } => {
+                    let (b, u) = coord(*coordinate, &what)?;
+                    ffi::system_add_constant_speed(raw.pin_mut(), b, u, c.enabled)
                 }
             }
             .context(&what)?;
