@@ -2,7 +2,7 @@
 //! (ARMS, MoBL) with CustomJoints built as native Pin/Universal mobilizers (the default) and
 //! all-FunctionBased (OpenSim's way, `BuildOptions { native_mobilizers: false }`).
 //!
-//! Two measurements per build:
+//! Three measurements per build:
 //! * `simbody`: set q and u on the Simbody state, realize Stage::Velocity, read every body
 //!   transform and velocity (the multibody part of `State::realize`);
 //! * the same to Stage::Position only, transforms only (what path lengths need);
@@ -12,9 +12,10 @@
 //! A third line, `floor`, is not the model: its remaining two-coordinate FunctionBased joints are
 //! replaced by plain Universals, to show what native two-axis mobilizers could save.
 //!
-//! Plain timing (no criterion): a warm-up, then fixed batches, best batch reported; the two
-//! builds are measured alternately five times and each keeps its best. q alternates between two
-//! postures 1e-6 rad apart so nothing is reused between evaluations.
+//! Plain timing (no criterion), in CPU time of the benchmark thread: a warm-up, then fixed
+//! batches, best batch reported; the builds are measured alternately five times and each keeps
+//! its best. q alternates between two postures 1e-6 rad apart so nothing is reused between
+//! evaluations.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -26,19 +27,29 @@ use handsim::osim::JointKind;
 use handsim::simbody::{Mobilizer, Stage, System};
 use handsim_testdata::shared_models_dir as models_dir;
 
-/// Best-of-batches time per call (s).
+/// CPU time (s) of the calling thread (`/proc/thread-self/schedstat`), so that other processes
+/// on a busy machine distort the numbers less than wall time would; wall time if unavailable.
+fn thread_seconds(wall: Instant) -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or_else(|| wall.elapsed().as_secs_f64(), |ns| ns * 1e-9)
+}
+
+/// Best-of-batches thread CPU time per call (s).
 fn time_per_call(mut f: impl FnMut(usize)) -> f64 {
     for r in 0..200 {
         f(r);
     }
+    let origin = Instant::now();
     let (batches, per_batch) = (5, 500);
     let mut best = f64::INFINITY;
     for b in 0..batches {
-        let start = Instant::now();
+        let start = thread_seconds(origin);
         for r in 0..per_batch {
             f(b * per_batch + r);
         }
-        best = best.min(start.elapsed().as_secs_f64() / per_batch as f64);
+        best = best.min((thread_seconds(origin) - start) / per_batch as f64);
     }
     best
 }
