@@ -65,3 +65,41 @@ fn nan_control_names_the_muscle_and_the_time() {
     assert!(e.partial.rows.iter().all(|r| r.time <= e.time));
     eprintln!("diagnosis: {text}");
 }
+
+/// The issue's failing case on ARMS: every muscle fully excited with every DOF free drives the
+/// fingers far out of their ranges (no limit forces there), the step size collapses (OpenSim
+/// stalls at t ≈ 0.017 s the same way). A step budget stops the run with a diagnosed error that
+/// names the coordinate furthest out of range, and the partial trajectory is kept.
+#[test]
+fn arms_absurd_excitation_is_stopped_and_diagnosed() {
+    let Some(arms) = handsim_testdata::shared_model("arms/Hand_Wrist_Model_for_development.osim")
+    else {
+        eprintln!("SKIP: ARMS model not found (set HANDSIM_SHARED_MODELS); test not run");
+        return;
+    };
+    let setup = ForwardSetup::from_json(
+        &format!(
+            r#"{{"schema": "handsim-forward-setup-1", "model": {:?},
+                "integrator": "RungeKuttaMerson", "accuracy": 1e-4, "initial_time": 0,
+                "final_time": 0.2, "default_excitation": 1.0}}"#,
+            arms.display().to_string()
+        ),
+        "<absurd>",
+    )
+    .unwrap();
+    let run = setup.prepare(std::path::Path::new("/")).unwrap();
+    let mut opts = run.options.clone();
+    opts.step_budget = Some(1500);
+    opts.record_forces = false;
+    let e = run
+        .forward
+        .run(&run.initial, &run.controls, &opts, &mut |_| {})
+        .unwrap_err();
+    let text = e.to_string();
+    eprintln!("diagnosis: {text}");
+    assert!(e.message.contains("step budget"), "{text}");
+    let culprit = e.culprit.as_deref().unwrap_or("");
+    assert!(culprit.contains("outside its range"), "{text}");
+    assert!(e.time < 0.05, "the step size should have collapsed: {text}");
+    assert_eq!(e.partial.rows.len(), 1501);
+}
