@@ -220,6 +220,26 @@ pub(crate) struct WrapState {
     pub ground_cache: [Option<Vector3<f64>>; 2],
 }
 
+/// One remembered wrap of a segment: its end points' ground positions (the bits of the
+/// inputs) and what the wrap object answered (tangent points already in the body frame).
+#[derive(Clone, Debug)]
+pub(crate) struct WrapMemo {
+    pub g1: [u64; 3],
+    pub g2: [u64; 3],
+    pub action: WrapAction,
+    pub result: Option<crate::wrap::WrapResult>,
+}
+
+/// Per-PathWrap memo of the wrap computations of the current and the previous pass of one
+/// [`PathWorkspace::compute`]: a later pass often offers the same segment again (same ground
+/// end points, same object pose), and the wrap is a pure function of those, so the stored
+/// answer is the answer, bit for bit.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct WrapMemoPasses {
+    pub previous: Vec<WrapMemo>,
+    pub current: Vec<WrapMemo>,
+}
+
 /// Reusable per-thread state and outputs of one path (no allocation after the first
 /// evaluation of a given path).
 #[derive(Clone, Debug)]
@@ -234,10 +254,17 @@ pub struct PathWorkspace {
     pub(crate) ground: Vec<Vector3<f64>>,
     pub(crate) active: Vec<bool>,
     pub(crate) current: Vec<CurrentPoint>,
+    /// Per current point: its body-frame location rotated into ground axes, R_B·r (m); the
+    /// ground position is this plus the body origin, and the lengthening speed needs it too.
+    pub(crate) rotated: Vec<Vector3<f64>>,
+    /// Per defined point: R_B·r, as `rotated` (valid for active points).
+    pub(crate) rotated_defined: Vec<Vector3<f64>>,
     pub(crate) length: f64,
     pub(crate) forces: Vec<crate::forces::PointForce>,
     pub(crate) generalized: Vec<crate::forces::GeneralizedForce>,
     pub(crate) computed: bool,
+    /// Per PathWrap: wraps already computed in this evaluation (see [`WrapMemoPasses`]).
+    pub(crate) memo: Vec<WrapMemoPasses>,
 }
 
 impl PathWorkspace {
@@ -254,10 +281,19 @@ impl PathWorkspace {
             ground: vec![Vector3::zeros(); np],
             active: vec![false; np],
             current: Vec::with_capacity(np + 2 * nw),
+            rotated: Vec::with_capacity(np + 2 * nw),
+            rotated_defined: vec![Vector3::zeros(); np],
             length: f64::NAN,
             forces: Vec::with_capacity(np + 2 * nw),
             generalized: Vec::with_capacity(np),
             computed: false,
+            // one entry per segment tried: at most (points + wrap points − 1) per pass
+            memo: (0..nw)
+                .map(|_| WrapMemoPasses {
+                    previous: Vec::with_capacity(np + 2 * nw),
+                    current: Vec::with_capacity(np + 2 * nw),
+                })
+                .collect(),
         }
     }
 
@@ -282,7 +318,11 @@ impl PathWorkspace {
             if act {
                 let loc = p.location(q);
                 self.local[i] = loc;
-                self.ground[i] = (poses[p.body()] * nalgebra::Point3::from(loc)).coords;
+                // = (pose * loc) bit for bit: nalgebra's isometry rotates, then translates
+                let pose = &poses[p.body()];
+                let r = pose.rotation * loc;
+                self.rotated_defined[i] = r;
+                self.ground[i] = r + pose.translation.vector;
                 self.path.push(Entry::Point(i));
             }
         }
@@ -296,28 +336,40 @@ impl PathWorkspace {
         self.length = self.path_length(def, poses);
         // Publish the current path.
         self.current.clear();
+        self.rotated.clear();
         for k in 0..self.path.len() {
             let e = self.path[k];
-            let (origin, body, local) = match e {
-                Entry::Point(i) => (PointOrigin::Defined(i), def.points[i].body(), self.local[i]),
+            let (origin, body, local, rotated, ground) = match e {
+                Entry::Point(i) => (
+                    PointOrigin::Defined(i),
+                    def.points[i].body(),
+                    self.local[i],
+                    self.rotated_defined[i],
+                    self.ground[i],
+                ),
                 Entry::Wrap(w, which) => {
                     let body = def.wrap_objects[def.path_wraps[w].wrap_object].body;
+                    let local = self.wraps[w].r[which];
+                    let pose = &poses[body];
+                    let r = pose.rotation * local;
                     (
                         PointOrigin::Wrap {
                             path_wrap: w,
                             which,
                         },
                         body,
-                        self.wraps[w].r[which],
+                        local,
+                        r,
+                        r + pose.translation.vector,
                     )
                 }
             };
-            let ground = poses[body] * nalgebra::Point3::from(local);
+            self.rotated.push(rotated);
             self.current.push(CurrentPoint {
                 origin,
                 body,
                 local,
-                ground: ground.coords,
+                ground,
             });
         }
         self.computed = true;

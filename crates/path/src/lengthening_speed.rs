@@ -23,10 +23,11 @@ impl PathWorkspace {
         u: &[f64],
     ) -> Result<f64, PathError> {
         def.check_inputs(poses, q)?;
-        if def.max_body() >= velocities.len() {
+        let max_body = def.max_body();
+        if max_body >= velocities.len() {
             return Err(PathError::InputTooShort {
                 what: "body velocities",
-                needed: def.max_body(),
+                needed: max_body,
                 given: velocities.len(),
             });
         }
@@ -45,11 +46,11 @@ impl PathWorkspace {
         }
         let mut prev = self.path[0];
         let mut prev_p = self.seen_ground(def, poses, prev);
-        let mut prev_v = self.point_velocity(def, poses, velocities, q, u, prev);
+        let mut prev_v = self.point_velocity(def, poses, velocities, q, u, 0);
         for k in 1..self.path.len() {
             let e = self.path[k];
             let p = self.seen_ground(def, poses, e);
-            let v = self.point_velocity(def, poses, velocities, q, u, e);
+            let v = self.point_velocity(def, poses, velocities, q, u, k);
             let r = prev_p - p;
             let d = r.norm();
             let dv = prev_v - v;
@@ -66,7 +67,7 @@ impl PathWorkspace {
         Ok(speed)
     }
 
-    /// Ground velocity of a path entry (m/s).
+    /// Ground velocity of current point `k` (m/s).
     fn point_velocity(
         &self,
         def: &PathDefinition,
@@ -74,15 +75,24 @@ impl PathWorkspace {
         velocities: &[BodyVelocity],
         q: &[f64],
         u: &[f64],
-        e: Entry,
+        k: usize,
     ) -> Vector3<f64> {
-        let (body, local) = self.entry_body_local(def, e);
-        let rot = poses[body].rotation;
+        let e = self.path[k];
+        let body = self.current[k].body;
         let bv = velocities[body];
-        let r = rot * local;
+        // R_B·r of the same poses, kept by `compute`
+        let r = self.rotated[k];
         let mut v = bv.linear + bv.angular.cross(&r);
+        // Only a MovingPathPoint moves in its body (for the others the term is a zero vector,
+        // and adding it changes nothing).
         if let Entry::Point(i) = e {
-            v += rot * def.points[i].velocity_in_body(q, u);
+            if let crate::point::PathPoint::Moving {
+                coordinate: Some(_),
+                ..
+            } = def.points[i]
+            {
+                v += poses[body].rotation * def.points[i].velocity_in_body(q, u);
+            }
         }
         v
     }

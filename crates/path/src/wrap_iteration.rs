@@ -15,7 +15,7 @@
 //! the first PathWrap (in order) did not wrap and the second had an end point inside, their
 //! order is swapped and the first's points removed.
 
-use crate::geometry_path::{Entry, PathDefinition, PathWorkspace};
+use crate::geometry_path::{Entry, PathDefinition, PathWorkspace, WrapMemo};
 use crate::wrap::{WrapAction, WrapResult};
 use nalgebra::{Isometry3, Point3, Vector3};
 
@@ -47,6 +47,10 @@ pub(crate) fn apply_wrap_objects(
     for (i, o) in ws.order.iter_mut().enumerate() {
         *o = i;
     }
+    for m in ws.memo.iter_mut() {
+        m.previous.clear();
+        m.current.clear();
+    }
     let single_wrap = n_wraps == 1;
     let max_passes = if n_wraps < 2 { 1 } else { MAX_PASSES };
     let n_points = def.points.len();
@@ -60,6 +64,13 @@ pub(crate) fn apply_wrap_objects(
             remove_wrap_points(&mut ws.path, w);
             if !wo.active {
                 continue;
+            }
+            // This pass's wraps of `w` become the "previous" ones (each PathWrap is visited
+            // once per pass).
+            {
+                let m = &mut ws.memo[w];
+                std::mem::swap(&mut m.previous, &mut m.current);
+                m.current.clear();
             }
             // 1-based range → PathPointSet indices.
             let wrap_start = if pw.range[0] < 1 {
@@ -87,6 +98,7 @@ pub(crate) fn apply_wrap_objects(
             let body_pose = poses[wo.body];
             let obj_pose = body_pose * wo.transform;
             let obj_inv = obj_pose.inverse();
+            let bits = |g: &Vector3<f64>| [g.x.to_bits(), g.y.to_bits(), g.z.to_bits()];
 
             let mut best: Option<(usize, WrapResult)> = None;
             let mut min_change = f64::INFINITY;
@@ -101,9 +113,25 @@ pub(crate) fn apply_wrap_objects(
                 }
                 let g1 = ws.fresh_ground(def, poses, e1);
                 let g2 = ws.fresh_ground(def, poses, e2);
-                let q1 = (obj_inv * Point3::from(g1)).coords;
-                let q2 = (obj_inv * Point3::from(g2)).coords;
-                let (action, result) = wo.wrap_segment(&q1, &q2, pw.method, single_wrap);
+                let (b1, b2) = (bits(&g1), bits(&g2));
+                let memo = &ws.memo[w];
+                let hit = memo
+                    .current
+                    .iter()
+                    .chain(memo.previous.iter())
+                    .find(|m| m.g1 == b1 && m.g2 == b2)
+                    .map(|m| (m.action, m.result.clone()));
+                let (action, result) = hit.unwrap_or_else(|| {
+                    let q1 = (obj_inv * Point3::from(g1)).coords;
+                    let q2 = (obj_inv * Point3::from(g2)).coords;
+                    wo.wrap_segment(&q1, &q2, pw.method, single_wrap)
+                });
+                ws.memo[w].current.push(WrapMemo {
+                    g1: b1,
+                    g2: b2,
+                    action,
+                    result: result.clone(),
+                });
                 ws.results[i] = action;
                 match action {
                     WrapAction::Mandatory => {

@@ -18,6 +18,7 @@
 //! guess; evaluation allocates nothing.
 
 use crate::MuscleError;
+use std::sync::{Arc, Mutex, Weak};
 
 /// OpenSim's Newton tolerance on `|x(u) − x|` (`UTOL = 100·ε`).
 const U_TOLERANCE: f64 = 100.0 * f64::EPSILON;
@@ -47,35 +48,47 @@ pub struct QuinticBezierSegment {
     /// Y control points Y0..Y5.
     pub y: [f64; 6],
     /// Starting guess for the inversion: natural cubic spline of u through
-    /// `(x(uᵢ), uᵢ)`, `uᵢ = i/99` (OpenSim fits the same interpolating spline).
-    guess: NaturalCubicSpline,
+    /// `(x(uᵢ), uᵢ)`, `uᵢ = i/99` (OpenSim fits the same interpolating spline); `None` if the
+    /// samples are not increasing (then Newton starts at u = 0.5). Shared by every segment
+    /// with the same x control points (see [`shared_guess`]).
+    guess: Option<Arc<NaturalCubicSpline>>,
 }
 
 /// An interpolating natural cubic spline (second derivative 0 at both ends), used for the
 /// starting guess u(x). Built once; evaluation allocates nothing.
+///
+/// The knot ordinates are `uᵢ = i/(n−1)`, recomputed on use (the same division gives the same
+/// bits), and each knot's abscissa and second derivative sit side by side: one evaluation
+/// reads a few adjacent cache lines instead of one line in each of several tables (with tens
+/// of muscles the tables do not all stay in cache).
 #[derive(Debug, Clone, PartialEq)]
 struct NaturalCubicSpline {
-    x: Vec<f64>,
-    y: Vec<f64>,
-    /// Second derivatives at the knots.
-    m: Vec<f64>,
-    /// Interval lookup: `bins[b]` is the last knot at or before `x[0] + b·(x[n−1] − x[0])/BINS`,
-    /// so finding the interval of t costs one multiplication and a step or two.
-    bins: Vec<usize>,
     /// `BINS/(x[n−1] − x[0])`.
     bin_scale: f64,
+    /// Interval lookup: `bins[b]` is the last knot at or before `x[0] + b·(x[n−1] − x[0])/BINS`,
+    /// so finding the interval of t costs one multiplication and a step or two.
+    bins: [u8; BINS],
+    /// Per knot: `[x, second derivative]`, inline (no further pointer to chase).
+    knots: [[f64; 2]; GUESS_SAMPLES],
 }
 
 /// Number of uniform lookup bins of the starting-guess spline.
 const BINS: usize = 128;
+/// `n − 1` of the knots as a float: the denominator of the knot ordinates `uᵢ = i/(n − 1)`.
+const KNOT_LAST: f64 = (GUESS_SAMPLES - 1) as f64;
+// every knot index must fit a lookup bin entry
+const _: () = assert!(GUESS_SAMPLES <= 256);
 
 impl NaturalCubicSpline {
-    /// Knots must be strictly increasing; otherwise the spline degenerates to `None`.
-    fn new(x: Vec<f64>, y: Vec<f64>) -> Option<Self> {
-        let n = x.len();
-        if n < 3 || x.windows(2).any(|w| !(w[1] > w[0])) {
+    /// Knots `(x[i], i/(n−1))`, `n = GUESS_SAMPLES`; x must be strictly increasing, otherwise
+    /// the spline degenerates to `None`.
+    fn new(x: &[f64; GUESS_SAMPLES]) -> Option<Self> {
+        let n = GUESS_SAMPLES;
+        if x.windows(2).any(|w| !(w[1] > w[0])) {
             return None;
         }
+        let last = KNOT_LAST;
+        let y: Vec<f64> = (0..n).map(|i| i as f64 / last).collect();
         // tridiagonal system for the interior second derivatives (Thomas algorithm)
         let mut m = vec![0.0; n];
         let mut c = vec![0.0; n];
@@ -92,51 +105,90 @@ impl NaturalCubicSpline {
             m[i] = d[i] - c[i] * m[i + 1];
         }
         let bin_scale = BINS as f64 / (x[n - 1] - x[0]);
-        let mut bins = Vec::with_capacity(BINS);
+        let mut bins = [0u8; BINS];
         let mut k = 0;
-        for b in 0..BINS {
+        for (b, slot) in bins.iter_mut().enumerate() {
             let start = x[0] + b as f64 / bin_scale;
             while k + 1 < n - 1 && x[k + 1] <= start {
                 k += 1;
             }
-            bins.push(k);
+            *slot = k as u8; // k ≤ n − 2 ≤ 254
+        }
+        let mut knots = [[0.0; 2]; GUESS_SAMPLES];
+        for (k, (&x, &m)) in knots.iter_mut().zip(x.iter().zip(&m)) {
+            *k = [x, m];
         }
         Some(Self {
-            x,
-            y,
-            m,
-            bins,
             bin_scale,
+            bins,
+            knots,
         })
     }
 
     /// The interval `k ∈ [0, n−2]` with `x[k] ≤ t < x[k+1]` (end intervals extend outward).
     #[inline]
     fn interval(&self, t: f64) -> usize {
-        let x = &self.x;
-        let n = x.len();
-        let b = ((t - x[0]) * self.bin_scale).max(0.0) as usize;
-        let mut k = self.bins[b.min(BINS - 1)];
+        let kn = &self.knots;
+        let n = kn.len();
+        let b = ((t - kn[0][0]) * self.bin_scale).max(0.0) as usize;
+        let mut k = self.bins[b.min(BINS - 1)] as usize;
         // the bin is only a starting point: settle on the exact interval either way
-        while k > 0 && x[k] > t {
+        while k > 0 && kn[k][0] > t {
             k -= 1;
         }
-        while k + 1 < n - 1 && x[k + 1] <= t {
+        while k + 1 < n - 1 && kn[k + 1][0] <= t {
             k += 1;
         }
         k
     }
 
+    #[inline]
     fn value(&self, t: f64) -> f64 {
-        let x = &self.x;
         let k = self.interval(t);
-        let h = x[k + 1] - x[k];
-        let a = (x[k + 1] - t) / h;
-        let b = (t - x[k]) / h;
-        a * self.y[k]
-            + b * self.y[k + 1]
-            + ((a * a * a - a) * self.m[k] + (b * b * b - b) * self.m[k + 1]) * (h * h) / 6.0
+        let [x0, m0] = self.knots[k];
+        let [x1, m1] = self.knots[k + 1];
+        let (y0, y1) = (k as f64 / KNOT_LAST, (k + 1) as f64 / KNOT_LAST);
+        let h = x1 - x0;
+        let a = (x1 - t) / h;
+        let b = (t - x0) / h;
+        a * y0 + b * y1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * (h * h) / 6.0
     }
+}
+
+/// Starting-guess splines already built, by the bits of their segment's x control points.
+/// Muscles of one model mostly share their (normalised) curves; one shared spline instead of
+/// one per muscle keeps the tables of a whole muscle set in cache. Entries die with their
+/// last segment.
+static GUESS_SPLINES: Mutex<Vec<([u64; 6], Weak<NaturalCubicSpline>)>> = Mutex::new(Vec::new());
+
+/// The starting-guess spline of a segment with x control points `x`: the spline through
+/// `(x(uᵢ), uᵢ)`, shared with any live segment with the same control points (the same
+/// numbers give the same spline, so sharing changes no result).
+fn shared_guess(x: &[f64; 6]) -> Option<Arc<NaturalCubicSpline>> {
+    let key = x.map(f64::to_bits);
+    let build = || {
+        let mut xs = [0.0; GUESS_SAMPLES];
+        for (i, v) in xs.iter_mut().enumerate() {
+            *v = bezier(x, i as f64 / (GUESS_SAMPLES - 1) as f64, 0);
+        }
+        NaturalCubicSpline::new(&xs).map(Arc::new)
+    };
+    // A poisoned lock only means another thread panicked mid-update of this cache; the
+    // entries themselves stay valid, and building afresh is always correct.
+    let Ok(mut cache) = GUESS_SPLINES.lock() else {
+        return build();
+    };
+    if let Some(sp) = cache
+        .iter()
+        .find(|(k, _)| *k == key)
+        .and_then(|(_, w)| w.upgrade())
+    {
+        return Some(sp);
+    }
+    let sp = build()?;
+    cache.retain(|(k, w)| *k != key && w.strong_count() > 0);
+    cache.push((key, Arc::downgrade(&sp)));
+    Some(sp)
 }
 
 /// The quintic Bézier polynomial `Σ C(5,i)(1−u)^{5−i}uⁱ pᵢ` (order 0) and its first and second
@@ -180,18 +232,11 @@ fn bezier(p: &[f64; 6], u: f64, order: usize) -> f64 {
 impl QuinticBezierSegment {
     /// Builds a segment from explicit control points.
     pub fn new(x: [f64; 6], y: [f64; 6]) -> Self {
-        let us: Vec<f64> = (0..GUESS_SAMPLES)
-            .map(|i| i as f64 / (GUESS_SAMPLES - 1) as f64)
-            .collect();
-        let xs: Vec<f64> = us.iter().map(|&u| bezier(&x, u, 0)).collect();
-        let guess = NaturalCubicSpline::new(xs, us).unwrap_or(NaturalCubicSpline {
-            x: Vec::new(),
-            y: Vec::new(),
-            m: Vec::new(),
-            bins: Vec::new(),
-            bin_scale: 0.0,
-        });
-        Self { x, y, guess }
+        Self {
+            x,
+            y,
+            guess: shared_guess(&x),
+        }
     }
 
     /// The corner segment from `(x0, y0)` with slope `dydx0` to `(x1, y1)` with slope `dydx1`;
@@ -250,10 +295,9 @@ impl QuinticBezierSegment {
     /// iteration (spline starting guess, u clamped to [0, 1], stop at `|x(u) − x| ≤ 100ε`, at
     /// most 20 steps); where OpenSim would give up, a bracketed Newton/bisection finishes.
     fn solve_u(&self, x: f64) -> f64 {
-        let mut u = if self.guess.x.is_empty() {
-            0.5
-        } else {
-            self.guess.value(x).clamp(0.0, 1.0)
+        let mut u = match &self.guess {
+            Some(g) => g.value(x).clamp(0.0, 1.0),
+            None => 0.5,
         };
         let mut f = bezier(&self.x, u, 0) - x;
         let mut iter = 0;
@@ -473,17 +517,18 @@ mod tests {
     #[test]
     fn spline_interval_lookup_is_exact() {
         let seg = QuinticBezierSegment::corner("t", 0.0, 0.0, 0.0, 1.0, 1.0, 3.0, 0.7).unwrap();
-        let sp = &seg.guess;
-        let n = sp.x.len();
-        let mut ts: Vec<f64> = sp.x.clone();
+        let sp: &NaturalCubicSpline = seg.guess.as_ref().unwrap();
+        let xs: Vec<f64> = sp.knots.iter().map(|k| k[0]).collect();
+        let n = xs.len();
+        let mut ts: Vec<f64> = xs.clone();
         ts.extend((0..=1000).map(|i| i as f64 / 1000.0));
         ts.extend(
-            sp.x.iter()
+            xs.iter()
                 .map(|v| v - 1e-17)
-                .chain(sp.x.iter().map(|v| v + 1e-17)),
+                .chain(xs.iter().map(|v| v + 1e-17)),
         );
         for t in ts {
-            let want = match sp.x.partition_point(|&v| v <= t) {
+            let want = match xs.partition_point(|&v| v <= t) {
                 0 => 0,
                 p if p >= n => n - 2,
                 p => p - 1,

@@ -29,8 +29,7 @@
 //!    with the axis agree within 0.1°, at most 100 restarts.
 
 use super::math::{
-    closest_point_on_line, distance_squared_point_to_line, dsign, intersect_lines,
-    intersect_segment_plane, normalize_or_zero, unit,
+    closest_point_on_line, dsign, intersect_lines, intersect_segment_plane, normalize_or_zero, unit,
 };
 use super::{Quadrant, WrapOutcome, WrapResult};
 use nalgebra::{Rotation3, Unit, Vector3};
@@ -73,9 +72,7 @@ pub fn wrap_cylinder(
     let r_squared = r * r;
 
     // 1. End points inside the (infinite) cylinder.
-    if distance_squared_point_to_line(p1, &AXIS_POINT, &AXIS) < r_squared
-        || distance_squared_point_to_line(p2, &AXIS_POINT, &AXIS) < r_squared
-    {
+    if distance_squared_to_axis(p1) < r_squared || distance_squared_to_axis(p2) < r_squared {
         return WrapOutcome::InsideRadius;
     }
 
@@ -92,8 +89,8 @@ pub fn wrap_cylinder(
     }
 
     // Feet of the end points on the axis.
-    let (p11, _) = closest_point_on_line(p1, &AXIS_POINT, &AXIS);
-    let (p22, _) = closest_point_on_line(p2, &AXIS_POINT, &AXIS);
+    let p11 = foot_on_axis(p1, &AXIS_POINT);
+    let p22 = foot_on_axis(p2, &AXIS_POINT);
 
     // 3. Tangent candidates.
     let (r1a, r1b, p11_dist) = tangent_candidates(p1, &p11, r, r_squared);
@@ -120,15 +117,19 @@ pub fn wrap_cylinder(
         let r1bm = r1b - p11;
         let r2am = r2a - p22;
         let r2bm = r2b - p22;
-        let alpha = (r1am.dot(&r2bm) / (r1am.norm() * r2bm.norm())).acos();
-        let beta = (r1bm.dot(&r2am) / (r1bm.norm() * r2am.norm())).acos();
-        // (r1a, r2b) is "far side" iff alpha > beta; (r1b, r2a) is far side iff alpha <= beta.
+        // alpha = acos(cos_alpha), beta = acos(cos_beta); only `alpha > beta` is used.
+        let cos_alpha = r1am.dot(&r2bm) / (r1am.norm() * r2bm.norm());
+        let cos_beta = r1bm.dot(&r2am) / (r1bm.norm() * r2am.norm());
+        let alpha_gt_beta = acos_greater(cos_alpha, cos_beta);
+        // (r1a, r2b) is "far side" iff alpha > beta; (r1b, r2a) is far side iff alpha <= beta
+        // (false for a NaN angle, as `<=` is).
+        let alpha_le_beta = acos_less_or_equal(cos_alpha, cos_beta);
         let pick_a_b = |far: &mut bool| {
-            *far = alpha > beta;
+            *far = alpha_gt_beta;
             (r1a, r2b)
         };
         let pick_b_a = |far: &mut bool| {
-            *far = alpha <= beta;
+            *far = alpha_le_beta;
             (r1b, r2a)
         };
         let (a1, b1) = (on_active(&r1a), on_active(&r1b));
@@ -147,7 +148,7 @@ pub fn wrap_cylinder(
         } else {
             // None of the four candidates is on the active side.
             far_side = true;
-            if alpha > beta {
+            if alpha_gt_beta {
                 (r1a, r2b)
             } else {
                 (r1b, r2a)
@@ -182,7 +183,7 @@ pub fn wrap_cylinder(
     // 5. Apex: on the cylinder, in the plane through P1, P2 and the axis point below `mpt`.
     let t = p11_dist / (p11_dist + p22_dist);
     let mpt = p1 + (p2 - p1) * t;
-    let (axispt, _) = closest_point_on_line(&mpt, &AXIS_POINT, &AXIS);
+    let axispt = foot_on_axis(&mpt, &AXIS_POINT);
     let (l1, _) = normalize_or_zero(&(p1 - axispt));
     let (l2, _) = normalize_or_zero(&(p2 - axispt));
     let (plane_normal, _) = normalize_or_zero(&unit(&l1.cross(&l2)));
@@ -266,8 +267,8 @@ struct Helix {
 
 impl Helix {
     fn new(r1: &Vector3<f64>, r2: &Vector3<f64>, long_wrap: bool) -> Helix {
-        let (r1a, _) = closest_point_on_line(r1, &AXIS_POINT, &AXIS);
-        let (r2a, _) = closest_point_on_line(r2, &AXIS_POINT, &AXIS);
+        let r1a = foot_on_axis(r1, &AXIS_POINT);
+        let r2a = foot_on_axis(r2, &AXIS_POINT);
         let axial = (r2a - r1a).dot(&AXIS);
         let uu = r1 - r1a;
         let vv = r2 - r2a;
@@ -336,15 +337,88 @@ fn spiral_path(
 fn adjust_tangent_point(pt: &Vector3<f64>, rr: &mut Vector3<f64>, w: &Vector3<f64>) -> bool {
     let (pr, _) = normalize_or_zero(&(*rr - pt));
     let (rw, _) = normalize_or_zero(&(w - *rr));
-    let alpha = pr.dot(&AXIS).acos();
-    let omega = rw.dot(&AXIS).acos();
-    if (alpha - omega).abs() > TANGENCY_THRESHOLD {
-        let (p1a, _) = closest_point_on_line(pt, rr, &AXIS);
-        let (w1a, _) = closest_point_on_line(w, rr, &AXIS);
+    if acos_differ_by_more_than(pr.dot(&AXIS), rw.dot(&AXIS), TANGENCY_THRESHOLD) {
+        let p1a = foot_on_axis(pt, rr);
+        let w1a = foot_on_axis(w, rr);
         let inter = intersect_lines(pt, w, &p1a, &w1a);
         *rr += (inter.on_second - *rr) * 1.5;
         true
     } else {
         false
     }
+}
+
+/// `closest_point_on_line(pt, line_pt, &AXIS).0` with the axis direction's normalisation and
+/// zero products left out: the unit axis is exactly (0, 0, 1), so the projection parameter is
+/// the z component of the normalised offset times its length, bit for bit (the dropped terms
+/// are ±0; the `0·t` products are kept so a NaN still spreads to every component).
+#[inline]
+fn foot_on_axis(pt: &Vector3<f64>, line_pt: &Vector3<f64>) -> Vector3<f64> {
+    let (v1, mag) = normalize_or_zero(&(pt - line_pt));
+    let t = v1[2] * mag;
+    Vector3::new(line_pt[0] + 0.0 * t, line_pt[1] + 0.0 * t, line_pt[2] + t)
+}
+
+/// `distance_squared_point_to_line(p, &AXIS_POINT, &AXIS)` for the cylinder axis: with the
+/// unit direction exactly (0, 0, 1) the perpendicular offset is (−x, −y, 0·dz); the last
+/// term is 0 for finite input and NaN otherwise, as in the general formula.
+#[inline]
+fn distance_squared_to_axis(p: &Vector3<f64>) -> f64 {
+    let to_line = AXIS_POINT - p;
+    let dz = 0.0 * to_line[2];
+    to_line[0] * to_line[0] + to_line[1] * to_line[1] + dz * dz
+}
+
+/// Margin that covers the rounding of `acos` and of the bounds below (radians); far larger
+/// than any of those errors (≤ 1e-15) and far smaller than the differences decided.
+const ACOS_MARGIN: f64 = 1e-12;
+
+/// `acos(a) > acos(b)`, deciding without `acos` when the arguments are apart: acos is strictly
+/// decreasing with slope ≤ −1 on [−1, 1], so `b − a > margin` ⇒ `acos(a) − acos(b) > margin`,
+/// far beyond the rounding of two acos values. Otherwise (and for arguments outside [−1, 1],
+/// where acos is NaN) the exact comparison.
+#[inline]
+fn acos_greater(a: f64, b: f64) -> bool {
+    if (-1.0..=1.0).contains(&a) && (-1.0..=1.0).contains(&b) {
+        if b - a > ACOS_MARGIN {
+            return true;
+        }
+        if a - b > ACOS_MARGIN {
+            return false;
+        }
+    }
+    a.acos() > b.acos()
+}
+
+/// `acos(a) <= acos(b)`, decided as in [`acos_greater`].
+#[inline]
+fn acos_less_or_equal(a: f64, b: f64) -> bool {
+    if (-1.0..=1.0).contains(&a) && (-1.0..=1.0).contains(&b) {
+        if b - a > ACOS_MARGIN {
+            return false;
+        }
+        if a - b > ACOS_MARGIN {
+            return true;
+        }
+    }
+    a.acos() <= b.acos()
+}
+
+/// `|acos(a) − acos(b)| > threshold`, deciding without `acos` where bounds settle it. On
+/// [−1, 1] the mean value theorem gives `|a − b| ≤ |acos a − acos b| ≤ |a − b|/sqrt(1 − m²)`,
+/// m = max(|a|, |b|); the upper bound is only used for m ≤ 0.999, where 1 − m² is computed to
+/// ~1e-13 relative. Otherwise the exact test.
+#[inline]
+fn acos_differ_by_more_than(a: f64, b: f64, threshold: f64) -> bool {
+    if (-1.0..=1.0).contains(&a) && (-1.0..=1.0).contains(&b) {
+        let d = (a - b).abs();
+        if d > threshold + ACOS_MARGIN {
+            return true;
+        }
+        let m = a.abs().max(b.abs());
+        if m <= 0.999 && d / (1.0 - m * m).sqrt() < threshold - ACOS_MARGIN {
+            return false;
+        }
+    }
+    (a.acos() - b.acos()).abs() > threshold
 }
