@@ -77,3 +77,54 @@ fn parallel_forward_runs_are_bit_identical_to_sequential_ones() {
         sequential[0].stats.steps
     );
 }
+
+/// The same on ARMS (couplers, locks, bushings, 43 muscles): 3 short runs of the active setup with
+/// different excitation levels, in parallel and one after another, bit-identical.
+#[test]
+fn parallel_arms_runs_are_bit_identical_to_sequential_ones() {
+    let Some(models) = handsim_testdata::shared_models() else {
+        eprintln!("SKIP: ../shared/models not found (set HANDSIM_SHARED_MODELS); test not run");
+        return;
+    };
+    let mut setup = ForwardSetup::from_file(
+        handsim_testdata::repo_root().join("tests/reference/forward/active_short.setup.json"),
+    )
+    .unwrap();
+    setup.final_time = 0.002;
+    let run = setup.prepare(&models).unwrap();
+    let base = run.controls.values().to_vec();
+    let controls: Vec<Vec<f64>> = [1.0, 0.5, 2.0]
+        .iter()
+        .map(|s| base.iter().map(|c| (c * s).min(1.0)).collect())
+        .collect();
+    let sequential: Vec<ForwardResult> = controls
+        .iter()
+        .map(|c| simulate(&run.initial, &run.options, &run.forward, c))
+        .collect();
+    let (model, forces) = (Arc::clone(&run.model), Arc::clone(&run.forces));
+    let parallel: Vec<ForwardResult> = std::thread::scope(|s| {
+        let handles: Vec<_> = controls
+            .iter()
+            .map(|c| {
+                let (model, forces) = (Arc::clone(&model), Arc::clone(&forces));
+                let (initial, options) = (&run.initial, &run.options);
+                s.spawn(move || {
+                    let forward = Forward::new(model, forces).unwrap();
+                    simulate(initial, options, &forward, c)
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    for (k, (a, b)) in sequential.iter().zip(&parallel).enumerate() {
+        assert_eq!(
+            a.rows, b.rows,
+            "ARMS run {k}: parallel differs from sequential"
+        );
+    }
+    assert_ne!(sequential[0].rows.last(), sequential[1].rows.last());
+    eprintln!(
+        "ARMS: 3 runs × 3 threads bit-identical ({} steps in run 0)",
+        sequential[0].stats.steps
+    );
+}
