@@ -18,7 +18,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use handsim::dynamics::report::state_labels;
+use handsim::dynamics::report::{state_labels, state_values};
 use handsim::dynamics::{shift_load, ConstantControls, ForwardResult, ForwardSetup, InitialState};
 use handsim::forces::ForceSetOptions;
 use handsim::simbody::BodyRef;
@@ -58,24 +58,8 @@ fn compare_states(
 ) -> BTreeMap<String, (f64, f64)> {
     let labels = state_labels(&run.osim, &run.model, &run.forces);
     let ts: Vec<f64> = result.rows.iter().map(|r| r.time).collect();
-    let nc = run.model.coordinates().len();
-    let series = |li: usize| -> Vec<f64> {
-        result
-            .rows
-            .iter()
-            .map(|r| {
-                if li < 2 * nc {
-                    if li % 2 == 0 {
-                        r.q[li / 2]
-                    } else {
-                        r.u[li / 2]
-                    }
-                } else {
-                    r.z[li - 2 * nc]
-                }
-            })
-            .collect()
-    };
+    let values: Vec<Vec<f64>> = result.rows.iter().map(state_values).collect();
+    let series = |li: usize| -> Vec<f64> { values.iter().map(|v| v[li]).collect() };
     let (os_labels, os_t, os_rows) = read_sto(sto);
     let mut out = BTreeMap::new();
     for (j, l) in os_labels.iter().enumerate() {

@@ -24,7 +24,7 @@
 //! 8.9e-14 (rigid), 9.8e-12 (no activation dynamics), 1.5e-8 (damped), 1.5e-6 (undamped) of
 //! each state's range.
 
-use handsim::dynamics::report::state_labels;
+use handsim::dynamics::report::{state_labels, state_values};
 use handsim::dynamics::{ForwardSetup, InitialState};
 use handsim::forces::ForceSetOptions;
 use handsim::osim::ForceKind;
@@ -218,22 +218,7 @@ fn tug_of_war_equations_and_trajectories_match_opensim_in_all_millard_variants()
         let ts: Vec<f64> = result.rows.iter().map(|r| r.time).collect();
         let mut worst_traj = (0.0f64, String::new());
         for (li, l) in labels.iter().enumerate() {
-            let series: Vec<f64> = result
-                .rows
-                .iter()
-                .map(|r| {
-                    let nc = r.q.len();
-                    if li < 2 * nc {
-                        if li % 2 == 0 {
-                            r.q[li / 2]
-                        } else {
-                            r.u[li / 2]
-                        }
-                    } else {
-                        r.z[li - 2 * nc]
-                    }
-                })
-                .collect();
+            let series: Vec<f64> = result.rows.iter().map(|r| state_values(r)[li]).collect();
             let j = col(l);
             let os: Vec<f64> = rows.iter().map(|r| r[j]).collect();
             let range = os.iter().cloned().fold(f64::NEG_INFINITY, f64::max)

@@ -270,14 +270,9 @@ impl Forward {
                 options.final_time, initial.time
             )));
         }
-        let mut st = sys.default_state().map_err(|e| fail_early(e.to_string()))?;
-        (|| -> Result<(), SimbodyError> {
-            st.set_time(initial.time);
-            st.set_q(&initial.q)?;
-            st.set_u(&initial.u)?;
-            sys.set_z(&mut st, &initial.z)
-        })()
-        .map_err(|e| fail_early(format!("setting the initial state: {e}")))?;
+        let mut st = self
+            .sim_state(initial)
+            .map_err(|e| fail_early(format!("setting the initial state: {e}")))?;
         let settings = IntegratorSettings {
             final_time: Some(options.final_time),
             ..options.integrator

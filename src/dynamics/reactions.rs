@@ -6,7 +6,39 @@
 use super::controls::ControlSource;
 use super::forward::{Forward, InitialState, MuscleRecord};
 use super::model_forces::{ForceWorkspace, ModelForces};
-use crate::simbody::{ConstraintForces, SimbodyError, Stage};
+use crate::simbody::{ConstraintForces, SimbodyError, Stage, State as SimState};
+
+impl Forward {
+    /// A Simbody state of this simulator's system holding `state`.
+    pub(crate) fn sim_state(&self, state: &InitialState) -> Result<SimState, SimbodyError> {
+        let sys = self.system();
+        let mut st = sys.default_state()?;
+        st.set_time(state.time);
+        st.set_q(&state.q)?;
+        st.set_u(&state.u)?;
+        sys.set_z(&mut st, &state.z)?;
+        Ok(st)
+    }
+
+    /// `state` realized to accelerations with the force set and `controls`.
+    fn realized_at_acceleration(
+        &self,
+        state: &InitialState,
+        controls: &dyn ControlSource,
+    ) -> Result<SimState, SimbodyError> {
+        let mut st = self.sim_state(state)?;
+        let mut ws = ForceWorkspace::new(self.model(), self.forces());
+        let mut force = ModelForces {
+            model: self.model(),
+            forces: self.forces(),
+            controls,
+            workspace: &mut ws,
+        };
+        self.system()
+            .realize_with_force(&mut st, Stage::Acceleration, &mut force)?;
+        Ok(st)
+    }
+}
 
 /// Reaction loads at one state.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,19 +61,7 @@ impl Forward {
         controls: &dyn ControlSource,
     ) -> Result<Reactions, SimbodyError> {
         let sys = self.system();
-        let mut st = sys.default_state()?;
-        st.set_time(state.time);
-        st.set_q(&state.q)?;
-        st.set_u(&state.u)?;
-        sys.set_z(&mut st, &state.z)?;
-        let mut ws = ForceWorkspace::new(self.model(), self.forces());
-        let mut force = ModelForces {
-            model: self.model(),
-            forces: self.forces(),
-            controls,
-            workspace: &mut ws,
-        };
-        sys.realize_with_force(&mut st, Stage::Acceleration, &mut force)?;
+        let st = self.realized_at_acceleration(state, controls)?;
         let nb = sys.num_bodies();
         let mut flat = vec![0.0; 6 * nb];
         sys.mobilizer_reaction_forces(&st, &mut flat)?;
@@ -79,19 +99,7 @@ impl Forward {
         controls: &dyn ControlSource,
     ) -> Result<StateDerivatives, SimbodyError> {
         let sys = self.system();
-        let mut st = sys.default_state()?;
-        st.set_time(state.time);
-        st.set_q(&state.q)?;
-        st.set_u(&state.u)?;
-        sys.set_z(&mut st, &state.z)?;
-        let mut ws = ForceWorkspace::new(self.model(), self.forces());
-        let mut force = ModelForces {
-            model: self.model(),
-            forces: self.forces(),
-            controls,
-            workspace: &mut ws,
-        };
-        sys.realize_with_force(&mut st, Stage::Acceleration, &mut force)?;
+        let st = self.realized_at_acceleration(state, controls)?;
         let mut d = StateDerivatives {
             qdot: vec![0.0; sys.nq()],
             udot: vec![0.0; sys.nu()],
@@ -111,12 +119,7 @@ impl Forward {
         state: &InitialState,
         controls: &dyn ControlSource,
     ) -> Result<Vec<MuscleRecord>, SimbodyError> {
-        let sys = self.system();
-        let mut st = sys.default_state()?;
-        st.set_time(state.time);
-        st.set_q(&state.q)?;
-        st.set_u(&state.u)?;
-        sys.set_z(&mut st, &state.z)?;
+        let mut st = self.sim_state(state)?;
         let mut ws = ForceWorkspace::new(self.model(), self.forces());
         self.evaluate_records(&mut st, controls, &mut ws)
     }

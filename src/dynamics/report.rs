@@ -5,7 +5,7 @@
 use handsim_osim::Model as OsimModel;
 use handsim_storage::{coordinate_speed_path, coordinate_value_path, Table};
 
-use super::forward::ForwardResult;
+use super::forward::{ForwardResult, ForwardRow};
 use crate::forces::ForceSet;
 use crate::Model;
 
@@ -22,6 +22,18 @@ pub fn state_labels(osim: &OsimModel, model: &Model, forces: &ForceSet) -> Vec<S
     labels
 }
 
+/// The values of `row` in [`state_labels`] order: each coordinate's value and speed, then the
+/// muscle states.
+pub fn state_values(row: &ForwardRow) -> Vec<f64> {
+    let mut v = Vec::with_capacity(2 * row.q.len() + row.z.len());
+    for (q, u) in row.q.iter().zip(&row.u) {
+        v.push(*q);
+        v.push(*u);
+    }
+    v.extend_from_slice(&row.z);
+    v
+}
+
 /// The states table of `result` (radians, `inDegrees=no`).
 pub fn states_table(
     osim: &OsimModel,
@@ -30,16 +42,9 @@ pub fn states_table(
     result: &ForwardResult,
 ) -> Table {
     let mut t = Table::new("states", state_labels(osim, model, forces));
-    let mut row = Vec::new();
     for r in &result.rows {
-        row.clear();
-        for (q, u) in r.q.iter().zip(&r.u) {
-            row.push(*q);
-            row.push(*u);
-        }
-        row.extend_from_slice(&r.z);
         // Lengths match by construction.
-        let _ = t.push_row(r.time, &row);
+        let _ = t.push_row(r.time, &state_values(r));
     }
     t
 }

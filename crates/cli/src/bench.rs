@@ -11,7 +11,6 @@
 //! non-muscle paths included: at least the script's work).
 
 use std::path::PathBuf;
-use std::process::Command;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -192,41 +191,14 @@ pub fn run_paths(args: &PathsArgs) -> Result<(), String> {
 }
 
 fn run_opensim(args: &PathsArgs) -> Result<serde_json::Value, String> {
-    let script = match &args.opensim_script {
-        Some(p) => p.clone(),
-        None => {
-            let here = PathBuf::from("tools/bench/opensim_path_eval.py");
-            if here.is_file() {
-                here
-            } else {
-                PathBuf::from(concat!(
-                    env!("CARGO_MANIFEST_DIR"),
-                    "/../../tools/bench/opensim_path_eval.py"
-                ))
-            }
-        }
-    };
-    let python = std::env::var("HANDSIM_PYTHON").unwrap_or_else(|_| "python3".to_string());
-    let out = Command::new(&python)
-        .arg(&script)
-        .arg(&args.model)
-        .arg("--repeat")
-        .arg(args.repeat.to_string())
-        .output()
-        .map_err(|e| format!("cannot run {python} {}: {e}", script.display()))?;
-    if !out.status.success() {
-        return Err(format!(
-            "{python} {} failed ({}): {}",
-            script.display(),
-            out.status,
-            String::from_utf8_lossy(&out.stderr).trim()
-        ));
-    }
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let line = stdout
-        .lines()
-        .rev()
-        .find(|l| l.trim_start().starts_with('{'))
-        .ok_or_else(|| format!("{} printed no JSON line: {stdout}", script.display()))?;
-    serde_json::from_str(line).map_err(|e| format!("{}: bad JSON {line:?}: {e}", script.display()))
+    let script =
+        crate::opensim_script::script_path(args.opensim_script.as_ref(), "opensim_path_eval.py");
+    crate::opensim_script::run_json(
+        &script,
+        &[
+            args.model.clone().into_os_string(),
+            "--repeat".into(),
+            args.repeat.to_string().into(),
+        ],
+    )
 }

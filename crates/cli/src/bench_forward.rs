@@ -8,7 +8,6 @@
 //! are excluded on both sides (OpenSim: the script times `Manager::integrate` only).
 
 use std::path::PathBuf;
-use std::process::Command;
 use std::time::Instant;
 
 use handsim::dynamics::ForwardSetup;
@@ -130,41 +129,14 @@ pub fn run_forward(args: &ForwardArgs) -> Result<(), String> {
 }
 
 fn run_opensim(args: &ForwardArgs, final_time: f64) -> Result<serde_json::Value, String> {
-    let script = match &args.opensim_script {
-        Some(p) => p.clone(),
-        None => {
-            let here = PathBuf::from("tools/bench/opensim_forward.py");
-            if here.is_file() {
-                here
-            } else {
-                PathBuf::from(concat!(
-                    env!("CARGO_MANIFEST_DIR"),
-                    "/../../tools/bench/opensim_forward.py"
-                ))
-            }
-        }
-    };
-    let python = std::env::var("HANDSIM_PYTHON").unwrap_or_else(|_| "python3".to_string());
-    let out = Command::new(&python)
-        .arg(&script)
-        .arg(&args.setup)
-        .arg("--final-time")
-        .arg(final_time.to_string())
-        .output()
-        .map_err(|e| format!("cannot run {python} {}: {e}", script.display()))?;
-    if !out.status.success() {
-        return Err(format!(
-            "{python} {} failed ({}): {}",
-            script.display(),
-            out.status,
-            String::from_utf8_lossy(&out.stderr).trim()
-        ));
-    }
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    let line = stdout
-        .lines()
-        .rev()
-        .find(|l| l.trim_start().starts_with('{'))
-        .ok_or_else(|| format!("{} printed no JSON line: {stdout}", script.display()))?;
-    serde_json::from_str(line).map_err(|e| format!("{}: bad JSON: {e}", script.display()))
+    let script =
+        crate::opensim_script::script_path(args.opensim_script.as_ref(), "opensim_forward.py");
+    crate::opensim_script::run_json(
+        &script,
+        &[
+            args.setup.clone().into_os_string(),
+            "--final-time".into(),
+            final_time.to_string().into(),
+        ],
+    )
 }

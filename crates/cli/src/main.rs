@@ -21,6 +21,7 @@ mod bench;
 mod bench_forward;
 mod forward;
 mod inspect;
+mod opensim_script;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -87,7 +87,11 @@ fn tenodesis_setup_runs_and_opensim_reads_the_states() {
         None => eprintln!("SKIP (OpenSim part): no Python with `import opensim` found"),
         Some(py) => {
             let seen = opensim_reads(&py, &out.join("states.sto"));
-            assert_eq!(seen, format!("{rows} {cols} {rows} {cols}"), "OpenSim's view");
+            assert_eq!(
+                seen,
+                format!("{rows} {cols} {rows} {cols}"),
+                "OpenSim's view"
+            );
             let (frows, fcols) = rows_and_columns(&out.join("forces.sto"));
             let seen = opensim_reads(&py, &out.join("forces.sto"));
             assert_eq!(seen, format!("{frows} {fcols} {frows} {fcols}"));
@@ -120,7 +124,14 @@ fn finger_model_from_flags_and_budget_failure_writes_partial_results() {
     let res = handsim()
         .args(["forward", "--model"])
         .arg(&model)
-        .args(["--excitation", "FDP=0.6", "--final-time", "1", "--max-steps", "5"])
+        .args([
+            "--excitation",
+            "FDP=0.6",
+            "--final-time",
+            "1",
+            "--max-steps",
+            "5",
+        ])
         .args(["--quiet", "--out"])
         .arg(&failed)
         .output()
