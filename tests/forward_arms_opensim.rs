@@ -6,7 +6,11 @@
 //!   0.2), wrist flexion and the 12 finger flexion DOFs free, the rest locked; RK-Merson at 1e-4.
 //!   Every coordinate, interpolated linearly in time at OpenSim's (decimated) rows, within 0.1° RMS
 //!   and 0.5° max of OpenSim (the issue's bound); muscle states within 1e-3 (activation) and
-//!   1e-5 m (fibre length). Measured: ≤ 1.7e-6° RMS, 8.2e-6° max; 3969 vs 3971 steps.
+//!   1e-5 m (fibre length). Measured: ≤ 2.9e-6° RMS, 1.2e-5° max; 3971 vs 3971 steps. The
+//!   ForceReporter table (muscles, limit forces + potential energy, bushing loads: 243 columns)
+//!   has OpenSim's labels in OpenSim's order, and per column the 99th percentile of |Δ| at
+//!   OpenSim's rows is within 1e-3 of the column's scale (+1e-6); the maximum is printed, since
+//!   a path's sharp transient (EDM at t ≈ 0.1422 s, in both runs) falls between samples.
 //! * (d) reactions: ARMS patched with `dynamometer_snippet.xml` (massless dynamometer welded to
 //!   thirdmc, massless thumb-tip body welded to distal_thumb and held to ground by the
 //!   WeldConstraint `pinch_hold`, a 10 g probe welded to 3proxph) at 10 recorded states with
@@ -145,6 +149,41 @@ fn active_short_run_matches_opensim() {
     assert!((result.stats.steps as f64 - os_steps as f64).abs() <= 0.05 * os_steps as f64);
     let worst = compare_states(&run, &result, &dir.join("active_short.states.sto"));
     check_trajectory("active_short", &worst);
+
+    // ForceReporter table: same columns in the same order, values at OpenSim's rows.
+    let ours = handsim::dynamics::report::forces_table(&run.osim, &run.forces, &result);
+    let (os_labels, os_t, os_rows) = read_sto(&dir.join("active_short.forces.sto"));
+    assert_eq!(ours.labels(), &os_labels[..], "ForceReporter columns");
+    let ts = ours.times().to_vec();
+    let mut worst = (0.0f64, 0.0f64, String::new());
+    for (j, l) in os_labels.iter().enumerate() {
+        let ys = ours.column(j).unwrap();
+        let os: Vec<f64> = os_rows.iter().map(|r| r[j]).collect();
+        let scale = os.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let mut d: Vec<f64> = os_t
+            .iter()
+            .zip(&os)
+            .map(|(&t, &o)| (interp(&ts, &ys, t) - o).abs())
+            .collect();
+        d.sort_by(f64::total_cmp);
+        let p99 = d[(d.len() * 99) / 100];
+        let max = d[d.len() - 1];
+        assert!(
+            p99 <= 1e-6 + 1e-3 * scale,
+            "force {l}: 99th percentile |Δ| {p99:e} (max {max:e}, scale {scale:e})"
+        );
+        if p99 / scale.max(1e-12) > worst.0 {
+            worst = (p99 / scale.max(1e-12), max / scale.max(1e-12), l.clone());
+        }
+    }
+    eprintln!(
+        "active_short forces: {} columns equal labels; worst 99th percentile {:.3e} of scale, \
+         max {:.3e} ({}; sharp wrap transients sit at slightly different sample times)",
+        os_labels.len(),
+        worst.0,
+        worst.1,
+        worst.2
+    );
 }
 
 /// The snippet's rule: each section's inner text goes before the last `</objects>` preceding

@@ -97,6 +97,9 @@ pub struct ForwardRow {
     pub controls: Vec<f64>,
     /// Muscle outputs (empty unless forces are recorded).
     pub muscles: Vec<MuscleRecord>,
+    /// OpenSim's ForceReporter values at this row, in
+    /// [`crate::forces::ForceSet::report_labels`] order (empty unless forces are recorded).
+    pub forces: Vec<f64>,
 }
 
 /// Counters and timing of a run.
@@ -505,10 +508,12 @@ impl Forward {
             z: rec.z.clone(),
             controls: vec![],
             muscles: vec![],
+            forces: vec![],
         };
         if rec.record_forces {
             row.muscles = self.evaluate_records(st, controls, ws)?;
             row.controls = ws.controls.clone();
+            row.forces = super::model_forces::report_values(&self.forces, ws, &rec.q, &rec.u);
         }
         result.rows.push(row);
         Ok(())

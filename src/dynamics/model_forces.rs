@@ -264,6 +264,53 @@ impl ModelForces<'_> {
     }
 }
 
+/// OpenSim's ForceReporter values of the last evaluation, in
+/// [`ForceSet::report_labels`] order; `q`, `u` are that evaluation's system-layout state.
+pub(crate) fn report_values(set: &ForceSet, ws: &ForceWorkspace, q: &[f64], u: &[f64]) -> Vec<f64> {
+    use crate::forces::ForceRef;
+    let mut out = Vec::new();
+    for r in set.order() {
+        match *r {
+            ForceRef::Muscle(k) => out.push(
+                ws.muscles[k]
+                    .as_ref()
+                    .map_or(0.0, |e| e.dynamics.tendon_force),
+            ),
+            ForceRef::PathActuator(k) => out.push(ws.path_actuator_tensions[k]),
+            ForceRef::CoordinateLimit(k) => {
+                let l = &set.limits[k];
+                out.push(ws.limit_forces[k]);
+                out.push(if l.applies_force {
+                    l.model.potential_energy(q[l.model.q_index()])
+                } else {
+                    0.0
+                });
+            }
+            ForceRef::Bushing(k) => out.extend_from_slice(&ws.bushing_records[k]),
+            ForceRef::Ligament(k) => out.push(ws.ligament_tensions[k]),
+            ForceRef::CoordinateActuator(k) => {
+                let a = &set.coordinate_actuators[k];
+                let control = a.slot.map_or(0.0, |c| ws.controls[c]);
+                out.push(if a.applies_force {
+                    a.model.generalized_force(control)
+                } else {
+                    0.0
+                });
+            }
+            ForceRef::Expression(k) => {
+                let x = &set.expressions[k];
+                out.push(if x.applies_force {
+                    x.model
+                        .generalized_force(q[x.model.q_index], u[x.model.u_index])
+                } else {
+                    0.0
+                });
+            }
+        }
+    }
+    out
+}
+
 /// Adds the loads of a path carrying `tension` (N): point forces at the path points where the
 /// path changes body, and MovingPathPoint generalized forces (trap 12).
 fn apply_path_tension(

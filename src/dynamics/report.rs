@@ -1,6 +1,6 @@
 //! OpenSim-readable tables of a forward run: the states table (Manager's `getStatesTable`
 //! labels: `/jointset/<joint>/<coord>/value|speed`, `/forceset/<muscle>/activation|fiber_length`)
-//! and a ForceReporter-style forces table (muscle tendon forces by muscle name).
+//! and OpenSim's ForceReporter forces table (every force's values, labelled as OpenSim does).
 
 use handsim_osim::Model as OsimModel;
 use handsim_storage::{coordinate_speed_path, coordinate_value_path, Table};
@@ -49,19 +49,18 @@ pub fn states_table(
     t
 }
 
-/// Tendon force (N) of every muscle per recorded row, labelled by muscle name as OpenSim's
-/// ForceReporter does; empty if forces were not recorded.
-pub fn forces_table(forces: &ForceSet, result: &ForwardResult) -> Table {
-    let labels = forces.muscles().iter().map(|m| m.name.clone()).collect();
+/// OpenSim's ForceReporter table of `result`: per recorded row every force's values in ForceSet
+/// order ([`ForceSet::report_labels`]: muscle tendon forces, limit forces and their potential
+/// energy, bushing loads, ...); empty if forces were not recorded.
+pub fn forces_table(osim: &OsimModel, forces: &ForceSet, result: &ForwardResult) -> Table {
+    let labels = forces.report_labels(osim);
+    let n = labels.len();
     let mut t = Table::new("forces", labels);
-    let mut row = Vec::new();
     for r in &result.rows {
-        if r.muscles.len() != forces.muscles().len() {
-            continue;
+        if r.forces.len() == n {
+            // Lengths checked.
+            let _ = t.push_row(r.time, &r.forces);
         }
-        row.clear();
-        row.extend(r.muscles.iter().map(|m| m.tendon_force));
-        let _ = t.push_row(r.time, &row);
     }
     t
 }

@@ -67,6 +67,26 @@ pub struct ActuatorSlot {
     pub type_name: &'static str,
 }
 
+/// Where a force of the set lives (its kind and index in that kind's list), in ForceSet order:
+/// the order of OpenSim's ForceReporter columns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ForceRef {
+    /// [`ForceSet::muscles`] index.
+    Muscle(usize),
+    /// Path actuator index.
+    PathActuator(usize),
+    /// [`ForceSet::coordinate_limits`] index.
+    CoordinateLimit(usize),
+    /// [`ForceSet::bushings`] index.
+    Bushing(usize),
+    /// Expression-based coordinate force index.
+    Expression(usize),
+    /// Coordinate actuator index.
+    CoordinateActuator(usize),
+    /// [`ForceSet::ligaments`] index.
+    Ligament(usize),
+}
+
 /// Options of [`ForceSet::build`].
 #[derive(Clone, Debug, Default)]
 pub struct ForceSetOptions {
@@ -84,9 +104,11 @@ pub struct ForceSet {
     pub(crate) limits: Vec<Element<CoordinateLimit>>,
     pub(crate) bushings: Vec<Element<FunctionBasedBushing>>,
     pub(crate) expressions: Vec<Element<ExpressionCoordinateForce>>,
+    pub(crate) expression_names: Vec<String>,
     pub(crate) coordinate_actuators: Vec<Element<CoordinateActuator>>,
     pub(crate) ligaments: Vec<Element<Ligament>>,
     pub(crate) actuators: Vec<ActuatorSlot>,
+    pub(crate) order: Vec<ForceRef>,
     pub(crate) state_names: Vec<String>,
     pub(crate) skipped: Vec<String>,
     pub(crate) warnings: Vec<String>,
@@ -105,9 +127,11 @@ impl ForceSet {
             limits: vec![],
             bushings: vec![],
             expressions: vec![],
+            expression_names: vec![],
             coordinate_actuators: vec![],
             ligaments: vec![],
             actuators: vec![],
+            order: vec![],
             state_names: vec![],
             skipped: vec![],
             warnings: vec![],
@@ -142,6 +166,7 @@ impl ForceSet {
                             .push(format!("/forceset/{}/fiber_length", f.name));
                         set.state_names.len() - 1
                     });
+                    set.order.push(ForceRef::Muscle(set.muscles.len()));
                     set.muscles.push(MuscleForce {
                         name: f.name.clone(),
                         force: fi,
@@ -154,6 +179,8 @@ impl ForceSet {
                     });
                 }
                 ForceKind::PathActuator(a) => {
+                    set.order
+                        .push(ForceRef::PathActuator(set.path_actuators.len()));
                     set.path_actuators.push(PathActuatorForce {
                         name: f.name.clone(),
                         applies_force: f.applies_force,
@@ -164,6 +191,8 @@ impl ForceSet {
                 }
                 ForceKind::CoordinateActuator(a) => {
                     let c = &model.coordinates()[a.coordinate];
+                    set.order
+                        .push(ForceRef::CoordinateActuator(set.coordinate_actuators.len()));
                     set.coordinate_actuators.push(Element {
                         model: CoordinateActuator::new(&f.name, a, c)
                             .map_err(|e| invalid(e.to_string()))?,
@@ -182,6 +211,7 @@ impl ForceSet {
                             .push(format!("/forceset/{}/dissipatedEnergy", f.name));
                         set.state_names.len() - 1
                     });
+                    set.order.push(ForceRef::CoordinateLimit(set.limits.len()));
                     set.limits.push(Element {
                         model: m,
                         applies_force: f.applies_force,
@@ -191,6 +221,7 @@ impl ForceSet {
                     continue;
                 }
                 ForceKind::FunctionBasedBushing(b) => {
+                    set.order.push(ForceRef::Bushing(set.bushings.len()));
                     set.bushings.push(Element {
                         model: FunctionBasedBushing::new(&f.name, b, osim, model)
                             .map_err(|e| invalid(e.to_string()))?,
@@ -202,6 +233,8 @@ impl ForceSet {
                 }
                 ForceKind::ExpressionBasedCoordinate(x) => {
                     let c = &model.coordinates()[x.coordinate];
+                    set.order.push(ForceRef::Expression(set.expressions.len()));
+                    set.expression_names.push(f.name.clone());
                     set.expressions.push(Element {
                         model: ExpressionCoordinateForce::new(&f.name, x, c)
                             .map_err(|e| invalid(e.to_string()))?,
@@ -212,6 +245,7 @@ impl ForceSet {
                     continue;
                 }
                 ForceKind::Ligament(l) => {
+                    set.order.push(ForceRef::Ligament(set.ligaments.len()));
                     set.ligaments.push(Element {
                         model: Ligament::new(&f.name, l).map_err(|e| invalid(e.to_string()))?,
                         applies_force: f.applies_force,
@@ -273,6 +307,40 @@ impl ForceSet {
     pub fn skipped(&self) -> &[String] {
         &self.skipped
     }
+    /// Every force, in ForceSet order.
+    pub fn order(&self) -> &[ForceRef] {
+        &self.order
+    }
+
+    /// OpenSim's ForceReporter column labels, in ForceSet order: a muscle, path actuator,
+    /// ligament, coordinate actuator or expression force its name; a limit force its name and
+    /// `<name>.PotentialEnergy`; a bushing its 12 record labels.
+    pub fn report_labels(&self, osim: &OsimModel) -> Vec<String> {
+        let mut out = Vec::new();
+        let name_of = |force: usize| osim.forces[force].name.clone();
+        for r in &self.order {
+            match *r {
+                ForceRef::Muscle(k) => out.push(self.muscles[k].name.clone()),
+                ForceRef::PathActuator(k) => out.push(self.path_actuators[k].name.clone()),
+                ForceRef::CoordinateLimit(k) => {
+                    let n = self.limits[k].model.name().to_string();
+                    out.push(format!("{n}.PotentialEnergy"));
+                    out.insert(out.len() - 1, n);
+                }
+                ForceRef::Bushing(k) => out.extend(self.bushings[k].model.record_labels()),
+                ForceRef::Ligament(k) => out.push(self.ligaments[k].model.name().to_string()),
+                ForceRef::CoordinateActuator(k) => {
+                    out.push(self.coordinate_actuators[k].model.name().to_string())
+                }
+                ForceRef::Expression(k) => {
+                    let _ = name_of;
+                    out.push(self.expression_names[k].clone())
+                }
+            }
+        }
+        out
+    }
+
     /// The CoordinateLimitForces.
     pub fn coordinate_limits(&self) -> &[Element<CoordinateLimit>] {
         &self.limits

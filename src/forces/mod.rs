@@ -23,5 +23,5 @@ pub mod ligament;
 pub mod muscle;
 pub mod path_actuator;
 
-pub use force_set::{ActuatorSlot, Element, ForceSet, ForceSetError, ForceSetOptions};
+pub use force_set::{ActuatorSlot, Element, ForceRef, ForceSet, ForceSetError, ForceSetOptions};
 pub use muscle::{millard_parameters, MuscleForce};

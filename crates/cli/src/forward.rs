@@ -7,8 +7,8 @@
 //!                 --final-time T [--accuracy A] --out DIR
 //! ```
 //!
-//! Writes `DIR/states.sto` (OpenSim's states-table labels), `DIR/forces.sto` (tendon force of
-//! every muscle, ForceReporter labels) and `DIR/summary.json` (schema `handsim.forward/1`:
+//! Writes `DIR/states.sto` (OpenSim's states-table labels), `DIR/forces.sto` (OpenSim's
+//! ForceReporter columns: muscle tendon forces, limit forces, bushing loads, ...) and `DIR/summary.json` (schema `handsim.forward/1`:
 //! steps, wall time, simulated time, status). A failed run still writes the trajectory up to
 //! the failure, marked `partial=true` in the `.sto` header and `"status": "failed"` in the
 //! summary, and exits with an error naming the time and the likely culprit. Every file is
@@ -317,7 +317,7 @@ pub fn run(args: &Args) -> Result<(), String> {
         }
     };
     let mut states = states_table(&prepared.osim, &prepared.model, &prepared.forces, &result);
-    let mut forces = forces_table(&prepared.forces, &result);
+    let mut forces = forces_table(&prepared.osim, &prepared.forces, &result);
     if failure.is_some() {
         for t in [&mut states, &mut forces] {
             t.set_metadata("partial", "true");
