@@ -331,3 +331,52 @@ def state_setter(model, base_state):
         return s
 
     return restore
+
+
+def run_on_grid(setup, dt, log=None):
+    """Like run(), but for long runs: one Manager integrates to t0 + dt, t0 + 2 dt, … in turn
+    (its integrator continues; each step that would pass a grid time is shortened to end on it)
+    and the state at every grid time is recorded. Manager's own states table is switched off
+    (setWriteToStorage(False)) because appending to it copies the whole table at every step:
+    a run of 10^5 steps spends most of its time in memmove. Returns (model, table, info)."""
+    t_build = time.time()
+    model = build_model(setup)
+    state = initial_state(model, setup)
+    manager = make_manager(model, setup)
+    manager.setWriteToStorage(False)
+    manager.initialize(state)
+    names = model.getStateVariableNames()
+    labels = [names.get(i) for i in range(names.getSize())]
+    table = osim.TimeSeriesTable()
+    table.setColumnLabels(labels)
+
+    def add(s):
+        v = model.getStateVariableValues(s)
+        table.appendRow(s.getTime(), osim.RowVector([v.get(i) for i in range(v.size())]))
+
+    add(state)
+    t0, tf = float(setup["initial_time"]), float(setup["final_time"])
+    n = int(round((tf - t0) / dt))
+    t_start = time.time()
+    cpu0 = time.process_time()
+    s = state
+    for k in range(1, n + 1):
+        s = manager.integrate(tf if k == n else t0 + k * dt)
+        add(s)
+    wall = time.time() - t_start
+    info = {
+        "wall_time_s": wall,
+        "cpu_time_s": time.process_time() - cpu0,
+        "setup_time_s": t_start - t_build,
+        "reached_time": s.getTime(),
+        "simulated_time": s.getTime() - t0,
+        "requested_final_time": tf,
+        "grid_s": dt,
+    }
+    if log is not None:
+        info.update(log.last())
+    table.addTableMetaDataString("header", model.getName())
+    table.addTableMetaDataString("inDegrees", "no")
+    table.addTableMetaDataString("nColumns", str(table.getNumColumns() + 1))
+    table.addTableMetaDataString("nRows", str(table.getNumRows()))
+    return model, table, info

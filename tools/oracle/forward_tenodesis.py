@@ -1,19 +1,20 @@
 #!/usr/bin/env python3
 """OpenSim 4.6 reference for a passive tenodesis-style forward simulation of ARMS
 (tests/reference/forward/tenodesis_passive.setup.json; after tasks.md section 4, shortened:
-hold until 0.5 s, smooth StepFunction to -60 deg at 4 s).
+hold until 0.3 s, smooth StepFunction to -60 deg at 2 s).
 
 EXPENSIVE: the run is stiffness-limited (RungeKuttaMerson takes ~30,000 steps per simulated second
-whatever the accuracy), ≈120,000 steps, ≈25 min CPU on this machine.
+whatever the accuracy), ≈60,000 steps, ≈12 min CPU on this machine.
 
 Writes into tests/reference/forward/:
-  tenodesis_passive.states.sto   Manager.getStatesTable() (one row per accepted internal step plus
-                                 the initial state), DECIMATED: rows 0, k, 2k, … and the final row
-                                 (k in the summary, "decimate_every"), written by STOFileAdapter and
-                                 read back with TimeSeriesTable
+  tenodesis_passive.states.sto   the state (every state variable, Manager's column order) every 2 ms
+                                 of simulated time, from ONE Manager integrating to each grid time in
+                                 turn (forward_common.run_on_grid: the integrator continues, only the
+                                 steps crossing a grid time are shortened to end on it; Manager's own
+                                 table is off because it copies itself at every append), written by
+                                 STOFileAdapter and read back with TimeSeriesTable
   tenodesis_passive.summary.json generator (script, OpenSim version, model/setup sha256), steps taken
-                                 / attempted, realizations, rows, wall/CPU time, step-size statistics
-                                 over all steps, OpenSim log warnings
+                                 / attempted, realizations, rows, wall/CPU time, OpenSim log warnings
 
 Run:  ${HANDSIM_PYTHON:-python3} tools/oracle/forward_tenodesis.py [--check-inputs]
       [--final-time T --out DIR]   (a shorter trial run written elsewhere)
@@ -29,7 +30,7 @@ import forward_common as fc  # noqa: E402
 
 SCRIPT = "tools/oracle/forward_tenodesis.py"
 NAME = "tenodesis_passive"
-DECIMATE_EVERY = 200
+GRID_S = 0.002  # states recorded every 2 ms (see forward_common.run_on_grid)
 
 
 def arg(name, default=None):
@@ -69,21 +70,18 @@ def main():
     os.makedirs(out_dir, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         log = fc.LogCounters(os.path.join(tmp, "opensim.log"))
-        model, manager, final, info = fc.run(setup, None if tf is None else float(tf), log)
-        table = manager.getStatesTable()
+        if tf is not None:
+            setup["final_time"] = float(tf)
+        model, table, info = fc.run_on_grid(setup, GRID_S, log)
         times = list(table.getIndependentColumn())
-        small, kept = fc.decimated(table, DECIMATE_EVERY)
-        fc.write_sto(small, states_path)
+        fc.write_sto(table, states_path)
         warnings = log.warnings()
     summary = {
         "generator": fc.generator(SCRIPT, setup_path, setup),
         "run": {
             **{k: v for k, v in info.items() if k not in ("wall_time_s", "cpu_time_s",
                                                          "setup_time_s")},
-            "rows_total": len(times),
-            "rows_written": len(kept),
-            "decimate_every": DECIMATE_EVERY,
-            "step_size_s": step_stats(times),
+            "rows_written": len(times),
             "columns": list(table.getColumnLabels()),
         },
         "timing_not_reproducible": {
@@ -95,8 +93,7 @@ def main():
         "opensim_log_warnings": warnings[:50],
     }
     fc.write_json(summary, summary_path)
-    print(f"forward_tenodesis.py: {info.get('steps_taken')} steps, {len(times)} rows "
-          f"({len(kept)} written), sim {info['simulated_time']} s, wall {info['wall_time_s']:.0f} s, "
+    print(f"forward_tenodesis.py: {info.get('steps_taken')} steps, {len(times)} rows, sim {info['simulated_time']} s, wall {info['wall_time_s']:.0f} s, "
           f"CPU {info['cpu_time_s']:.0f} s -> {os.path.relpath(states_path)}", file=sys.stderr)
 
 
