@@ -3,10 +3,12 @@ tools/oracle/README.md, section "forward_*.py") in OpenSim 4.6 and prints one JS
 wall time, CPU time, steps taken/attempted, realizations, states-table rows, simulated time.
 This is the OpenSim half of the forward-simulation speed benchmark (`handsim forward` is the other).
 
-usage: opensim_forward.py SETUP.json [--final-time T] [--accuracy A] [--states OUT.sto]
+usage: opensim_forward.py SETUP.json [--final-time T] [--accuracy A] [--states OUT.sto] [--no-table]
 
 --final-time / --accuracy override the setup (for short timing pieces); --states writes the
-states table (every internal step) with STOFileAdapter. Run with ${HANDSIM_PYTHON:-python3}
+states table (every internal step) with STOFileAdapter. --no-table switches Manager's states
+table off (Manager.setWriteToStorage(False)): every append copies the whole table, so runs of
+10^5 steps otherwise spend most of their time in memmove; rows is then 0. Run with ${HANDSIM_PYTHON:-python3}
 from the repository root. Model files are found in $HANDSIM_SHARED_MODELS (default ../shared/models).
 """
 import json
@@ -46,16 +48,20 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         log = fc.LogCounters(os.path.join(tmp, "opensim.log"))
         try:
-            _, manager, _, info = fc.run(setup, None if tf is None else float(tf), log)
+            _, manager, _, info = fc.run(setup, None if tf is None else float(tf), log,
+                                         record="--no-table" not in sys.argv)
         except (ValueError, RuntimeError) as e:
             raise SystemExit(f"opensim_forward.py: OpenSim run failed: {e}")
-        table = manager.getStatesTable()
-        info["rows"] = table.getNumRows()
-        if arg("--states"):
-            osim.STOFileAdapter.write(table, arg("--states"))
+        info["rows"] = 0
+        if "--no-table" not in sys.argv:
+            table = manager.getStatesTable()
+            info["rows"] = table.getNumRows()
+            if arg("--states"):
+                osim.STOFileAdapter.write(table, arg("--states"))
     info["setup"] = os.path.relpath(os.path.abspath(pos[0]))
     info["accuracy"] = setup["accuracy"]
     info["integrator"] = setup["integrator"]
+    info["states_table"] = "--no-table" not in sys.argv
     info["tool"] = "opensim " + osim.GetVersion()
     if info.get("steps_taken") and info["wall_time_s"] > 0:
         info["steps_per_wall_s"] = info["steps_taken"] / info["wall_time_s"]
