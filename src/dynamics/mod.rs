@@ -5,12 +5,14 @@
 //! | concept | module |
 //! |---|---|
 //! | controls (constant, tabulated, closures) | [`controls`] |
+//! | OpenSim ControlSet XML controls files | [`control_set`] |
 //! | the force callback: paths → muscles → loads and state derivatives | [`model_forces`] |
 //! | the run: initial state, integration, recorded rows, failure diagnosis | [`forward`] |
 //! | reaction loads of joints and constraints at a state | [`reactions`] |
 //! | setups as data (`handsim-forward-setup-1` JSON) | [`setup`] |
 //! | OpenSim-readable tables of a run (states, forces) | [`report`] |
 
+pub mod control_set;
 pub mod controls;
 pub mod forward;
 pub mod model_forces;
@@ -18,6 +20,7 @@ pub mod reactions;
 pub mod report;
 pub mod setup;
 
+pub use control_set::{ControlLinearCurve, ControlSetControls};
 pub use controls::{ConstantControls, ControlSource, TabulatedControls};
 pub use forward::{
     Forward, ForwardError, ForwardOptions, ForwardResult, ForwardRow, ForwardStats, InitialState,

@@ -20,7 +20,9 @@ use std::time::{Duration, Instant};
 
 use handsim::dynamics::report::{forces_table, states_table};
 use handsim::dynamics::setup::{DefaultActivation, SetupFunction};
-use handsim::dynamics::{ControlSource, ForwardSetup, TabulatedControls, SETUP_SCHEMA};
+use handsim::dynamics::{
+    ControlSetControls, ControlSource, ForwardSetup, TabulatedControls, SETUP_SCHEMA,
+};
 use handsim_storage::{write_atomic, write_sto, Table};
 
 /// Arguments of `handsim forward`.
@@ -37,8 +39,9 @@ pub struct Args {
     /// The `.osim` model.
     #[arg(long, required_unless_present = "setup")]
     pub model: Option<PathBuf>,
-    /// Controls table (.sto/.mot): one column per actuator (name or path), linear in time,
-    /// held constant outside its time range.
+    /// Controls: a table (.sto/.mot; one column per actuator, by name or path, linear in time,
+    /// held constant outside its time range) or an OpenSim ControlSet (.xml; ControlLinear
+    /// `<actuator>.excitation`, as CMC writes them).
     #[arg(long, conflicts_with = "excitation")]
     pub controls: Option<PathBuf>,
     /// Constant excitation of a muscle, NAME=VALUE (repeatable).
@@ -269,7 +272,16 @@ pub fn run(args: &Args) -> Result<(), String> {
         .prepare_with(&dir, &force_options)
         .map_err(|e| e.to_string())?;
     let tabulated;
+    let control_set;
     let controls: &dyn ControlSource = match &args.controls {
+        Some(file)
+            if file
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("xml")) =>
+        {
+            control_set = ControlSetControls::from_file(file, &prepared.forces)?;
+            &control_set
+        }
         Some(file) => {
             tabulated = controls_from_file(&prepared.forces, file)?;
             &tabulated
