@@ -40,17 +40,10 @@ fn simulate(
         .unwrap()
 }
 
-#[test]
-fn parallel_forward_runs_are_bit_identical_to_sequential_ones() {
-    let Some((run, controls)) = runs() else {
-        return;
-    };
-    let sequential: Vec<ForwardResult> = controls
-        .iter()
-        .map(|c| simulate(&run.initial, &run.options, &run.forward, c))
-        .collect();
+/// One thread per control vector, each with its own `Forward` on the shared model and forces.
+fn in_parallel(run: &handsim::dynamics::PreparedRun, controls: &[Vec<f64>]) -> Vec<ForwardResult> {
     let (model, forces) = (Arc::clone(&run.model), Arc::clone(&run.forces));
-    let parallel: Vec<ForwardResult> = std::thread::scope(|s| {
+    std::thread::scope(|s| {
         let handles: Vec<_> = controls
             .iter()
             .map(|c| {
@@ -63,7 +56,19 @@ fn parallel_forward_runs_are_bit_identical_to_sequential_ones() {
             })
             .collect();
         handles.into_iter().map(|h| h.join().unwrap()).collect()
-    });
+    })
+}
+
+#[test]
+fn parallel_forward_runs_are_bit_identical_to_sequential_ones() {
+    let Some((run, controls)) = runs() else {
+        return;
+    };
+    let sequential: Vec<ForwardResult> = controls
+        .iter()
+        .map(|c| simulate(&run.initial, &run.options, &run.forward, c))
+        .collect();
+    let parallel = in_parallel(&run, &controls);
     for (k, (a, b)) in sequential.iter().zip(&parallel).enumerate() {
         assert_eq!(a.rows, b.rows, "run {k}: parallel differs from sequential");
         assert_eq!(a.stats.steps, b.stats.steps);
@@ -101,21 +106,7 @@ fn parallel_arms_runs_are_bit_identical_to_sequential_ones() {
         .iter()
         .map(|c| simulate(&run.initial, &run.options, &run.forward, c))
         .collect();
-    let (model, forces) = (Arc::clone(&run.model), Arc::clone(&run.forces));
-    let parallel: Vec<ForwardResult> = std::thread::scope(|s| {
-        let handles: Vec<_> = controls
-            .iter()
-            .map(|c| {
-                let (model, forces) = (Arc::clone(&model), Arc::clone(&forces));
-                let (initial, options) = (&run.initial, &run.options);
-                s.spawn(move || {
-                    let forward = Forward::new(model, forces).unwrap();
-                    simulate(initial, options, &forward, c)
-                })
-            })
-            .collect();
-        handles.into_iter().map(|h| h.join().unwrap()).collect()
-    });
+    let parallel = in_parallel(&run, &controls);
     for (k, (a, b)) in sequential.iter().zip(&parallel).enumerate() {
         assert_eq!(
             a.rows, b.rows,
