@@ -324,7 +324,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     let (result, failure) = match outcome {
         Ok(r) => (r, None),
         Err(e) => {
-            let msg = e.to_string();
+            let msg = format!("{e}{}", kink_hint(&setup, e.time));
             (*e.partial, Some(msg))
         }
     };
@@ -370,6 +370,26 @@ pub fn run(args: &Args) -> Result<(), String> {
             args.out.display()
         )),
     }
+}
+
+/// A hint when a run fails at a knot of a piecewise-linear prescribed motion: the prescribed
+/// speed jumps there and RK-Merson cannot step past it (OpenSim fails the same way).
+fn kink_hint(setup: &ForwardSetup, time: f64) -> String {
+    for (name, f) in &setup.prescribed {
+        if let SetupFunction::PiecewiseLinearFunction { x, .. } = f {
+            if let Some(k) = x
+                .iter()
+                .find(|k| (**k - time).abs() <= 1e-9 * k.abs().max(1.0))
+            {
+                return format!(
+                    "; note: prescribed coordinate '{name}' has a kink (PiecewiseLinearFunction \
+                     knot) at t = {k} s, where its speed jumps; prescribed motion needs a smooth \
+                     function (e.g. StepFunction)"
+                );
+            }
+        }
+    }
+    String::new()
 }
 
 fn write_table(t: &Table, path: &Path) -> Result<(), String> {

@@ -165,3 +165,44 @@ fn tempdir(name: &str) -> PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// A piecewise-linear prescribed wrist (hold, then a ramp) stops RK-Merson at the kink, as in
+/// OpenSim ("Unable to advance time past 0.02"); the error says so and names the kink.
+#[test]
+fn prescribed_kink_failure_is_explained() {
+    let Some(models) = handsim_testdata::shared_models() else {
+        eprintln!("SKIP: ../shared/models not found (set HANDSIM_SHARED_MODELS); test not run");
+        return;
+    };
+    let mut setup: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(
+            repo().join("tests/reference/forward/tenodesis_passive.setup.json"),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let deg = std::f64::consts::PI / 180.0;
+    setup["prescribed"] = serde_json::json!({"flexion": {"type": "PiecewiseLinearFunction",
+        "x": [0.0, 0.02, 6.02], "y": [60.0 * deg, 60.0 * deg, -60.0 * deg]}});
+    setup["final_time"] = serde_json::json!(0.04);
+    let dir = tempdir("kink");
+    let file = dir.join("kink.setup.json");
+    std::fs::write(&file, setup.to_string()).unwrap();
+    let out = handsim()
+        .args(["forward", "--setup"])
+        .arg(&file)
+        .arg("--models-dir")
+        .arg(&models)
+        .args(["--max-wall-time", "120", "--quiet", "--out"])
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("Unable to advance time"), "{err}");
+    assert!(
+        err.contains("prescribed coordinate 'flexion' has a kink"),
+        "{err}"
+    );
+    eprintln!("{err}");
+}
