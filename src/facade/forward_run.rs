@@ -7,9 +7,9 @@
 //! file holds, validated by the same rules and recorded in `summary.json`), so a run built in
 //! code and one read from a file do exactly the same thing as OpenSim's ForwardTool.
 //!
-//! Controls: each actuator has at most one source — a constant excitation, a named table or
-//! closure, or a column of a controls file; muscles with none get the default excitation,
-//! other actuators 0. A slot-order source given with [`ForwardRun::controls`] is added on top
+//! Controls: each actuator has at most one source — a `PrescribedController` of the model file,
+//! a constant excitation, a named table or closure, or a column of a controls file; muscles
+//! with none get the default excitation, other actuators 0. A slot-order source given with [`ForwardRun::controls`] is added on top
 //! (OpenSim's controllers add).
 
 use std::collections::BTreeMap;
@@ -20,6 +20,7 @@ use std::time::Duration;
 use handsim_functions::{Function, Knots};
 
 use super::error::{Error, Result, SimulationFailure};
+use super::model_controllers::ModelControls;
 use super::setup_json::{kink_hint, setup_json};
 use super::simulator::{OpenOptions, Simulator};
 use super::trajectory::Trajectory;
@@ -477,6 +478,17 @@ impl<'a> ForwardRun<'a> {
         };
         let n = forces.num_controls();
         let mut owner: Vec<Option<&'static str>> = vec![None; n];
+        // The model's own controllers come first: a second source for one of their actuators
+        // is refused like any other double control.
+        let model = ModelControls::new(sim.osim(), forces)?;
+        for (k, _) in &model.functions {
+            claim(
+                &mut owner,
+                *k,
+                "the model's PrescribedController",
+                &forces.actuators()[*k].name,
+            )?;
+        }
         let mut named = Vec::new();
         for (name, c) in std::mem::take(&mut self.named) {
             let k = slot(&name)?;
@@ -532,6 +544,7 @@ impl<'a> ForwardRun<'a> {
         }
         Ok(RunControls {
             constant,
+            model,
             named,
             file,
             custom: self.custom.take(),
@@ -659,6 +672,7 @@ fn table_controls(forces: &ForceSet, file: &Path) -> Result<(TabulatedControls, 
 /// The controls of one run (see the module documentation for how they combine).
 struct RunControls<'a> {
     constant: Vec<f64>,
+    model: ModelControls,
     named: Vec<(usize, TimeFunction<'a>)>,
     file: Option<Box<dyn ControlSource + 'a>>,
     custom: Option<Box<dyn ControlSource + 'a>>,
@@ -669,6 +683,7 @@ impl ControlSource for RunControls<'_> {
         for (o, v) in out.iter_mut().zip(&self.constant) {
             *o += v;
         }
+        self.model.add(t, out);
         for (k, f) in &self.named {
             if let Some(o) = out.get_mut(*k) {
                 *o += f(t);

@@ -5,7 +5,7 @@
 //! | concept | module |
 //! |---|---|
 //! | the model handle (opening it: `simulator_open`; names: `simulator_names`) | [`simulator`] |
-//! | a forward run and its controls | [`forward_run`] |
+//! | a forward run and its controls (the model's own PrescribedControllers: `model_controllers`) | [`forward_run`] |
 //! | its results (by name: `trajectory_values`; OpenSim's `.sto` writers: `trajectory_files`) | [`trajectory`] |
 //! | a posture: path lengths, moment arms | [`posture`] |
 //! | AnalyzeTool (MuscleAnalysis, BodyKinematics) | [`analysis`] |
@@ -15,6 +15,7 @@
 pub mod analysis;
 pub mod error;
 pub mod forward_run;
+mod model_controllers;
 pub mod posture;
 pub mod setup_json;
 pub mod simulator;
