@@ -53,6 +53,9 @@ pub enum ErrorKind {
     /// Contact geometry placed wrongly at the start (e.g. inside a bone or too deep in another
     /// surface).
     Geometry,
+    /// The task cannot be exported as an experiment OpenSim runs the same way (the message
+    /// names the component).
+    Unexportable,
 }
 
 /// A task error: kind, location (absent only for errors about a whole file) and message.

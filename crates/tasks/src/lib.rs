@@ -24,6 +24,7 @@ mod apply;
 mod controls;
 mod edits;
 mod error;
+mod export;
 mod kinematics;
 mod load;
 mod quantity;
@@ -36,6 +37,10 @@ pub use apply::{apply_task, AppliedTask, ApplyOptions};
 pub use controls::{Control, ControlTable, ControlValue};
 pub use edits::EditReport;
 pub use error::{ErrorKind, Location, TaskError};
+pub use export::{
+    export_stem, export_task, ControlValues, TaskExport, CONTROLLER_NAME, MAX_STEP, MIN_STEP,
+    RESULTS_DIRECTORY, STEP_LIMIT,
+};
 pub use kinematics::{Posture, TaskKinematics};
 pub use load::{load_task, parse_task_file, resolve_model_path, Sourced, Task};
 pub use quantity::{Dimension, Number, Quantity};
