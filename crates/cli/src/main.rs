@@ -15,6 +15,9 @@
 //! * `handsim bench forward --setup S.json [--final-time T] [--compare-opensim]` — a forward
 //!   run timed side by side with OpenSim (see [`bench_forward`]).
 //!
+//! * `handsim task export TASK (--controls FILE.json | --controls-at VALUE) --out DIR` — a task
+//!   as an experiment OpenSim runs by itself (see [`task_export`]).
+//!
 //! Errors are printed as `error: <located message>` on stderr with exit code 2.
 #![warn(missing_docs)]
 
@@ -25,6 +28,7 @@ mod check;
 mod forward;
 mod inspect;
 mod opensim_script;
+mod task_export;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -74,6 +78,16 @@ enum Command {
     /// Benchmarks against OpenSim.
     #[command(subcommand)]
     Bench(BenchCommand),
+    /// Functional tasks (task files, `handsim-task-1`).
+    #[command(subcommand)]
+    Task(TaskCommand),
+}
+
+#[derive(Subcommand, Debug)]
+enum TaskCommand {
+    /// The task as an OpenSim experiment: edited .osim with its contact meshes and the controls
+    /// as a PrescribedController, a ForwardTool setup, controls.json, README.txt.
+    Export(task_export::ExportArgs),
 }
 
 #[derive(Subcommand, Debug)]
@@ -98,6 +112,7 @@ fn main() -> ExitCode {
         Command::Check { dir, json } => check::run(&dir, json),
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
         Command::Bench(BenchCommand::Forward(args)) => bench_forward::run_forward(&args),
+        Command::Task(TaskCommand::Export(args)) => task_export::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
