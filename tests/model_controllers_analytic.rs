@@ -67,13 +67,10 @@ fn prescribed_controller_of_the_model_is_a_constant_excitation() {
 #[test]
 fn a_second_source_for_a_controlled_actuator_is_refused() {
     let sim = with_controller(&finger(), true);
-    let e = sim
-        .forward()
-        .excitation("FDP", 0.1)
-        .final_time(0.001)
-        .run()
-        .err()
-        .expect("a double control must fail");
+    let e = match sim.forward().excitation("FDP", 0.1).final_time(0.001).run() {
+        Ok(_) => panic!("a double control must fail"),
+        Err(e) => e,
+    };
     let m = e.to_string();
     assert!(
         m.contains("\"FDP\"")
