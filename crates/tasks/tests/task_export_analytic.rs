@@ -204,3 +204,34 @@ fn frozen_grip_export_is_the_file_opensim_ran() {
     );
     let _ = std::fs::remove_dir_all(&scratch_dir);
 }
+
+/// What ForwardTool cannot express (another integrator, a report interval) is exported with
+/// RK-Merson and said in the setup, the README and the returned notes.
+#[test]
+fn inexpressible_integrator_settings_are_noted() {
+    if handsim_testdata::shared_model(ARMS).is_none() {
+        eprintln!("SKIP: ARMS model not found (set HANDSIM_SHARED_MODELS); test not run");
+        return;
+    }
+    let dir = scratch("task_export_notes");
+    let out = dir.join("out");
+    let mut task = applied(
+        &handsim_testdata::repo_root().join("tasks/arms-grip.toml"),
+        &out,
+    );
+    task.simulation.integrator = "RungeKutta2".into();
+    task.simulation.report_interval = Some(0.001);
+    let export = export_task(&task, &ControlValues::All(0.2), &out).unwrap();
+    assert_eq!(export.notes.len(), 2, "{:?}", export.notes);
+    assert!(
+        export.notes[0].contains("RungeKutta2") && export.notes[0].contains("RungeKuttaMerson")
+    );
+    assert!(export.notes[1].contains("report_interval"));
+    let setup = std::fs::read_to_string(&export.setup_file).unwrap();
+    let readme = std::fs::read_to_string(&export.readme_file).unwrap();
+    for n in &export.notes {
+        assert!(setup.contains(&format!("<!-- NOTE: {n} -->")), "{setup}");
+        assert!(readme.contains(n.as_str()));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
