@@ -799,6 +799,23 @@ void mass_matrix(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<d
         for (int j = 0; j < nu; ++j) out[static_cast<std::size_t>(i) * nu + j] = M(i, j);
 }
 
+void residual_forces(const SimbodySystem& sys, const SimbodyState& st,
+                     rust::Slice<const double> udot, rust::Slice<double> out) {
+    const SimbodySystem::Impl& S = finalized(sys);
+    const SimTK::State& state = st.impl->state;
+    const int nu = state.getNU();
+    need_len(udot.size(), static_cast<std::size_t>(nu), "udot");
+    need_len(out.size(), static_cast<std::size_t>(nu), "residual buffer");
+    at_stage(state, SimTK::Stage::Dynamics, "residual_forces");
+    SimTK::Vector a(nu);
+    for (int i = 0; i < nu; ++i) a[i] = udot[i];
+    SimTK::Vector tau;
+    S.matter.calcResidualForceIgnoringConstraints(
+        state, S.system.getMobilityForces(state, SimTK::Stage::Dynamics),
+        S.system.getRigidBodyForces(state, SimTK::Stage::Dynamics), a, tau);
+    for (int i = 0; i < nu; ++i) out[i] = tau[i];
+}
+
 void state_get_udot(const SimbodyState& st, rust::Slice<double> out) {
     at_stage(st.impl->state, SimTK::Stage::Acceleration, "udot");
     const SimTK::Vector& a = st.impl->state.getUDot();

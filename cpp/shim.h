@@ -207,6 +207,13 @@ void jacobian_transpose(const SimbodySystem& sys, const SimbodyState& st,
 // Mass matrix M (nu × nu, row-major) of the whole system. Needs Stage::Position.
 void mass_matrix(const SimbodySystem& sys, const SimbodyState& st, rust::Slice<double> out);
 
+// Inverse dynamics of the tree with every constraint ignored (SimbodyMatterSubsystem::
+// calcResidualForceIgnoringConstraints, what OpenSim's InverseDynamicsSolver calls): the mobility
+// forces (nu) that, added to the forces applied at the state's last Dynamics realization (the
+// Rust force, gravity, contact), produce the accelerations `udot` (nu). Needs Stage::Dynamics.
+void residual_forces(const SimbodySystem& sys, const SimbodyState& st,
+                     rust::Slice<const double> udot, rust::Slice<double> out);
+
 // Generalized accelerations u̇ (nu). Needs Stage::Acceleration.
 void state_get_udot(const SimbodyState& st, rust::Slice<double> out);
 

@@ -24,11 +24,19 @@ pub(crate) mod analyze_tool;
 pub(crate) mod body_kinematics;
 pub(crate) mod coordinate_motion;
 mod error;
+pub(crate) mod inverse_dynamics;
 pub(crate) mod lowpass;
 pub(crate) mod muscle_analysis;
 pub(crate) mod opensim_tracking;
+mod reserve_actuators;
+pub(crate) mod static_optimization;
 
 pub use analyze_tool::{analyze, AnalyzeOptions, AnalyzeResults, AssemblyMode};
 pub use coordinate_motion::{CoordinateMotion, MissingColumns, MotionOptions, MotionReport};
 pub use error::{AnalysisError, Result};
+pub use inverse_dynamics::{inverse_dynamics, InverseDynamicsOptions, InverseDynamicsResults};
 pub use muscle_analysis::Selection;
+pub use static_optimization::{
+    static_optimization, InfeasibleFrame, MissingForce, ReserveActuator, StaticOptimizationOptions,
+    StaticOptimizationResults,
+};

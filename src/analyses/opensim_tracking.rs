@@ -76,3 +76,70 @@ impl Tracker {
 /// Assembler accuracies tried, in order, when an assembly fails at the model's accuracy
 /// (Simbody's constraint tolerance is a tenth of the accuracy: 1e-8, 1e-6).
 pub const RELAXED_ACCURACIES: &[f64] = &[1e-7, 1e-5];
+
+/// The configuration of every analysed frame of `motion` as AnalyzeTool gives it to its
+/// analyses (typed-model coordinate order): `passes − 1` tracking sweeps over every frame of
+/// the file (padding included) produce the targets, and a last sweep over the analysed frames
+/// tracks them (see [`crate::analyses::analyze_tool`]). A frame whose assembly fails keeps its
+/// targets (dependent coordinates from the previous solution) and is named in the warnings.
+pub(crate) fn tracked_configurations(
+    model: &std::sync::Arc<crate::Model>,
+    motion: &super::coordinate_motion::CoordinateMotion,
+    passes: usize,
+) -> Result<(Vec<Vec<f64>>, Vec<String>), StateError> {
+    let mut st = State::new(std::sync::Arc::clone(model))?;
+    let mut tracker = Tracker::init(&mut st)?;
+    let mut warnings = Vec::new();
+    let fallback = |targets: &[f64], previous: &[f64]| -> Vec<f64> {
+        model
+            .coordinates()
+            .iter()
+            .enumerate()
+            .map(|(i, c)| if c.dependent { previous[i] } else { targets[i] })
+            .collect()
+    };
+    let ns = motion.num_sweep_frames();
+    let mut sweep: Vec<Vec<f64>> = (0..ns).map(|k| motion.sweep_q_frame(k).to_vec()).collect();
+    for _ in 1..passes.max(1) {
+        for (k, target) in sweep.iter_mut().enumerate() {
+            st.set_time(motion.sweep_times[k]);
+            st.set_all_u(motion.sweep_u_frame(k))?;
+            let previous = st.q().to_vec();
+            match tracker.track(&mut st, target) {
+                Ok(_) => *target = st.q().to_vec(),
+                Err(_) => {
+                    let q = fallback(target, &previous);
+                    st.set_all_q(&q)?;
+                    tracker.reset(&q);
+                    *target = q;
+                }
+            }
+        }
+    }
+    let mut out = Vec::with_capacity(motion.num_frames());
+    for k in 0..motion.num_frames() {
+        let time = motion.times[k];
+        let target = &sweep[motion.sweep_offset + k];
+        st.set_time(time);
+        st.set_all_u(motion.u_frame(k))?;
+        let previous = st.q().to_vec();
+        match tracker.track(&mut st, target) {
+            Ok(Some(a)) => warnings.push(format!(
+                "frame {k} (t = {time} s): assembled only at the relaxed accuracy {a:e}"
+            )),
+            Ok(None) => {}
+            Err(e) => {
+                let q = fallback(target, &previous);
+                st.set_all_q(&q)?;
+                tracker.reset(&q);
+                warnings.push(format!(
+                    "frame {k} (t = {time} s): assembly failed, constraints not satisfied \
+                     there: {}",
+                    e.to_string().lines().last().unwrap_or_default()
+                ));
+            }
+        }
+        out.push(st.q().to_vec());
+    }
+    Ok((out, warnings))
+}

@@ -9,12 +9,14 @@
 //! | its results (by name: `trajectory_values`; OpenSim's `.sto` writers: `trajectory_files`) | [`trajectory`] |
 //! | a posture: path lengths, moment arms | [`posture`] |
 //! | AnalyzeTool (MuscleAnalysis, BodyKinematics) | [`analysis`] |
+//! | InverseDynamicsTool, StaticOptimization | [`inverse`] |
 //! | setups as JSON, failure hints | [`setup_json`] |
 //! | the error type | [`error`] |
 
 pub mod analysis;
 pub mod error;
 pub mod forward_run;
+pub mod inverse;
 pub mod posture;
 pub mod setup_json;
 pub mod simulator;

@@ -274,6 +274,12 @@ pub(crate) mod ffi {
             out: &mut [f64],
         ) -> Result<()>;
         fn state_get_udot(st: &SimbodyState, out: &mut [f64]) -> Result<()>;
+        fn residual_forces(
+            sys: &SimbodySystem,
+            st: &SimbodyState,
+            udot: &[f64],
+            out: &mut [f64],
+        ) -> Result<()>;
         fn constraint_layout(
             sys: &SimbodySystem,
             st: &SimbodyState,

@@ -845,6 +845,22 @@ impl System {
         ffi::mass_matrix(self.sys(), st.raw_ref(), out).context("calcM")
     }
 
+    /// Inverse dynamics ignoring every constraint (Simbody's
+    /// `calcResidualForceIgnoringConstraints`, as OpenSim's InverseDynamicsSolver): the mobility
+    /// forces (length nu, N·m or N) that, added to the forces of `st`'s last Dynamics
+    /// realization (the Rust force, gravity, contact), give the accelerations `udot` (length nu).
+    /// Needs Stage::Dynamics (e.g. [`System::realize_with_force`] to Dynamics).
+    pub fn residual_forces(
+        &self,
+        st: &State,
+        udot: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), SimbodyError> {
+        self.check(st)?;
+        ffi::residual_forces(self.sys(), st.raw_ref(), udot, out)
+            .context("calcResidualForceIgnoringConstraints")
+    }
+
     /// OpenSim's moment-arm coupling vector c for coordinate `c` (`MomentArmSolver`, behaviour 14):
     /// on a copy of `st` with the constraints `unlock` disabled (the coordinate's own lock), set
     /// u = e_i, realize Velocity, `projectU(1e-10)`, and return u / u_i in `out` (length nu).

@@ -6,6 +6,10 @@
 //!
 //! * `handsim analyze --model M --coordinates MOT --out DIR [...]` — OpenSim AnalyzeTool
 //!   MuscleAnalysis lengths/moment arms and BodyKinematics positions (see [`analyze`]).
+//! * `handsim inverse-dynamics --model M --coordinates MOT --out DIR [...]` — OpenSim
+//!   InverseDynamicsTool generalized forces (see [`inverse_dynamics`]).
+//! * `handsim static-opt --model M --coordinates MOT [--reserves FILE] --out DIR [...]` —
+//!   OpenSim StaticOptimization activations and forces (see [`static_opt`]).
 //! * `handsim forward (--setup S.json | --model M ...) --out DIR` — forward dynamics, OpenSim's
 //!   Manager semantics (see [`forward`]).
 //! * `handsim check DIR [--json]` — for every `.osim` under a folder: reads, builds, assembles,
@@ -24,7 +28,9 @@ mod bench_forward;
 mod check;
 mod forward;
 mod inspect;
+mod inverse_dynamics;
 mod opensim_script;
+mod static_opt;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -59,6 +65,12 @@ enum Command {
     /// OpenSim AnalyzeTool on a coordinates file: MuscleAnalysis Length and MomentArm files,
     /// BodyKinematics positions, in OpenSim's file layout.
     Analyze(analyze::Args),
+    /// OpenSim InverseDynamicsTool on a coordinates file: generalized forces per coordinate
+    /// (`<coord>_moment` / `<coord>_force`), in OpenSim's file layout.
+    InverseDynamics(inverse_dynamics::Args),
+    /// OpenSim StaticOptimization on a coordinates file: per-frame activations minimising
+    /// Σ aᵖ, written as `<name>_StaticOptimization_activation.sto` and `_force.sto`.
+    StaticOpt(static_opt::Args),
     /// Forward dynamics (muscles, passive forces, locks, prescribed motion) from a setup file
     /// or flags; writes states.sto, forces.sto and summary.json.
     Forward(forward::Args),
@@ -94,6 +106,8 @@ fn main() -> ExitCode {
             allow_unsupported,
         } => inspect::run(&model, json, allow_unsupported),
         Command::Analyze(args) => analyze::run(&args),
+        Command::InverseDynamics(args) => inverse_dynamics::run(&args),
+        Command::StaticOpt(args) => static_opt::run(&args),
         Command::Forward(args) => forward::run(&args),
         Command::Check { dir, json } => check::run(&dir, json),
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),

@@ -301,6 +301,57 @@ impl Thelen2003Muscle {
         }
     }
 
+    /// OpenSim's `calcActiveFiberForceAlongTendon(a, lᶜᴱ, l̇ᶜᴱ)` (N): 0 unless
+    /// `lᶜᴱ > l_min`; else `F_iso·a·fal(l̃)·fv·cos φ` with the clamped activation, `fal` at the
+    /// clamped length, `fv` from [`ThelenForceVelocity::force_velocity_multiplier`] (tolerance
+    /// 1e-6, 100 iterations) and φ at the unclamped length. `None` if that inversion does not
+    /// converge (OpenSim throws).
+    pub fn active_fiber_force_along_tendon(
+        &self,
+        activation: f64,
+        fiber_length: f64,
+        fiber_velocity: f64,
+    ) -> Option<f64> {
+        if fiber_length <= self.min_fiber_length() {
+            return Some(0.0);
+        }
+        let p = &self.params;
+        let clamped_length = self.clamp_fiber_length(fiber_length);
+        let ca = self.clamp_activation(activation);
+        let lce_n = clamped_length / p.optimal_fiber_length;
+        let dlce_n = fiber_velocity / (p.optimal_fiber_length * p.max_contraction_velocity);
+        let fal = self.fal.value(lce_n);
+        let fv = self
+            .fv
+            .force_velocity_multiplier(ca, fal, dlce_n, 1e-6, 100)?;
+        let phi = self.pennation.pennation_angle(fiber_length);
+        Some(p.max_isometric_force * ca * fal * fv * phi.cos())
+    }
+
+    /// OpenSim's `calcInextensibleTendonActiveFiberForce(s, a)`, the active force capacity
+    /// static optimization uses (behaviour 19): the tendon held at its slack length,
+    /// `lᶜᴱ = lᶜᴱ(L, l_s)`, `l̇ᶜᴱ = L̇ cos φ`, then [`Self::active_fiber_force_along_tendon`]
+    /// (N; 0 when `lᶜᴱ ≤ l_min`). The fibre-length state plays no part. `None` if the
+    /// force–velocity inversion does not converge.
+    pub fn inextensible_tendon_active_fiber_force(
+        &self,
+        activation: f64,
+        path_length: f64,
+        lengthening_speed: f64,
+    ) -> Option<f64> {
+        let lce = self
+            .pennation
+            .fiber_length(path_length, self.params.tendon_slack_length);
+        if lce <= self.min_fiber_length() {
+            return Some(0.0);
+        }
+        let phi = self.pennation.pennation_angle(lce);
+        let dlce = self
+            .pennation
+            .fiber_velocity(phi.cos(), lengthening_speed, 0.0);
+        self.active_fiber_force_along_tendon(activation, lce, dlce)
+    }
+
     /// Activation used in force computations: `clamp(a, a_min, 1)`.
     #[inline]
     pub fn clamp_activation(&self, activation: f64) -> f64 {
