@@ -442,7 +442,24 @@ pub fn static_optimization(
         "Static Optimization",
         acts.iter().map(|a| a.name.clone()).collect(),
     );
-    let report_labels = all.report_labels(&working);
+    // OpenSim's Storage-based ForceReporter labels a CoordinateLimitForce's energy column
+    // plainly `PotentialEnergy` (the forward reporter's `<name>.PotentialEnergy` is handsim's)
+    let energy_labels: Vec<String> = all
+        .coordinate_limits()
+        .iter()
+        .map(|l| format!("{}.PotentialEnergy", l.model.name()))
+        .collect();
+    let report_labels: Vec<String> = all
+        .report_labels(&working)
+        .into_iter()
+        .map(|l| {
+            if energy_labels.contains(&l) {
+                "PotentialEnergy".to_string()
+            } else {
+                l
+            }
+        })
+        .collect();
     let act_columns: Vec<Option<usize>> = acts
         .iter()
         .map(|a| report_labels.iter().position(|l| *l == a.name))

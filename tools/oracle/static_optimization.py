@@ -10,6 +10,11 @@ Writes into tests/reference/static_optimization/:
   arm26_so_reserves_*  with arm26_reserves.xml appended (force_set_files, replace_force_set =
       false): a CoordinateActuator on each coordinate, optimal force 10, controls unbounded
   info.json   what was run, model sha256s, the control bounds OpenSim used per actuator
+With the argument `arms` (expensive, ~1 s per frame in OpenSim): ARMS on
+tools/motions/hand_opening.mot with arms_reserves.xml appended (0.1 N·m reserves of
+reference/tasks.md section 3), default criterion (arms_so_*) and 1e-10 (arms_so_tight_*),
+arms_info.json.
+`--check-inputs` only verifies that the info file matches the current inputs (sha256).
 AnalyzeTool: no filtering, no equilibrium solve, output precision 17. The optimizer is
 OpenSim's (IPOPT, 100 iterations): at its default optimizer_convergence_criterion 1e-4 its
 results are the exact optimum only to that tolerance (controls on a bound are left up to
@@ -44,6 +49,13 @@ CASES = [
     # reserves at the default criterion leave IPOPT ~5e-3 from the optimum: tight only
     ("arm26_so_reserves", "opensim-models/arm26.osim", ARM26_MOTION, "arm26_reserves.xml", True,
      1e-10),
+]
+# `static_optimization.py arms` (expensive: OpenSim takes ~1 s per ARMS frame)
+ARMS_CASES = [
+    ("arms_so", "arms/Hand_Wrist_Model_for_development.osim", "tools/motions/hand_opening.mot",
+     "arms_reserves.xml", True, 1e-4),
+    ("arms_so_tight", "arms/Hand_Wrist_Model_for_development.osim",
+     "tools/motions/hand_opening.mot", "arms_reserves.xml", True, 1e-10),
 ]
 
 
@@ -123,21 +135,47 @@ def run_case(name, model_rel, motion_rel, reserves, physiology, criterion):
     print(f"static_optimization.py: {name}: {frames} frames, OpenSim {1e3 * seconds / frames:.2f} ms "
           f"per frame ({seconds:.3f} s, AnalyzeTool set-up included)", file=sys.stderr)
     return {"name": name, "model": model_rel, "model_sha256": sha256(model), "motion": motion_rel,
+            "motion_sha256": sha256(motion),
+            "reserves_sha256": sha256(os.path.join(OUT, reserves)) if reserves else None,
             "reserves": reserves, "use_muscle_physiology": physiology, "frames": frames,
             "outputs": keep, "setup": os.path.basename(setup), "bounds": bounds,
             "activation_exponent": 2.0, "optimizer_convergence_criterion": criterion,
             "optimizer_max_iterations": 100}
 
 
+def check_inputs(cases, info_path):
+    """Exit 1 unless info_path was made from the current models, motions and reserves."""
+    with open(info_path) as f:
+        runs = {r["name"]: r for r in json.load(f)["runs"]}
+    for name, model_rel, motion_rel, reserves, _, _ in cases:
+        model = os.path.join(MODELS_DIR, model_rel)
+        if not os.path.exists(model):
+            print(f"SKIPPED: {model_rel} not found in {MODELS_DIR}", file=sys.stderr)
+            continue
+        r = runs.get(name)
+        now = (sha256(model), sha256(os.path.join(REPO, motion_rel)),
+               sha256(os.path.join(OUT, reserves)) if reserves else None)
+        if r is None or (r["model_sha256"], r["motion_sha256"], r["reserves_sha256"]) != now:
+            sys.exit(f"static_optimization.py: {name} in {info_path} is stale; rerun the script")
+    print(f"static_optimization.py: inputs of {os.path.basename(info_path)} unchanged",
+          file=sys.stderr)
+
+
 def main():
+    arms = "arms" in sys.argv[1:]
+    cases = ARMS_CASES if arms else CASES
+    info_path = os.path.join(OUT, "arms_info.json" if arms else "info.json")
+    if "--check-inputs" in sys.argv[1:]:
+        check_inputs(cases, info_path)
+        return
     os.makedirs(OUT, exist_ok=True)
     runs = []
-    for case in CASES:
+    for case in cases:
         if not os.path.exists(os.path.join(MODELS_DIR, case[1])):
             print(f"SKIPPED: {case[1]} not found in {MODELS_DIR}", file=sys.stderr)
             continue
         runs.append(run_case(*case))
-    with open(os.path.join(OUT, "info.json"), "w") as f:
+    with open(info_path, "w") as f:
         json.dump({"script": "tools/oracle/static_optimization.py",
                    "opensim_version": osim.GetVersion(), "precision": PRECISION, "runs": runs},
                   f, sort_keys=True, indent=1)
