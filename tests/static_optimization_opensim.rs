@@ -1,6 +1,7 @@
 //! `handsim static-opt` equals OpenSim 4.6's StaticOptimization run through its AnalyzeTool on
 //! the same motion: arm26 (six Thelen muscles) with `use_muscle_physiology` on and off and with
-//! reserve CoordinateActuators appended from a force-set file, and ARMS (43 Millard muscles, 11
+//! reserve CoordinateActuators appended from a force-set file and with the shoulder locked
+//! (assembled at its default, no row of the problem), and ARMS (43 Millard muscles, 11
 //! reserves of 0.1 N·m, bushings, CoordinateLimitForces, three couplers) on the hand-opening
 //! motion. References: tests/reference/static_optimization/ from
 //! tools/oracle/static_optimization.py (`arms`: the expensive part), 17 decimals.
@@ -165,10 +166,24 @@ fn check_runs(info_file: &str) {
     let dir = reference_dir("static_optimization");
     for run in info["runs"].as_array().unwrap() {
         let name = run["name"].as_str().unwrap();
-        let Some(model) = shared_model(run["model"].as_str().unwrap()) else {
+        // `file#lock=coordinate`: the oracle locked that coordinate in a scratch copy
+        let (file, edit) = run["model"]
+            .as_str()
+            .unwrap()
+            .split_once('#')
+            .unwrap_or((run["model"].as_str().unwrap(), ""));
+        let Some(model) = shared_model(file) else {
             return;
         };
-        let sim = Simulator::from_file(&model).unwrap();
+        let mut sim = Simulator::from_file(&model).unwrap();
+        if let Some(coordinate) = edit.strip_prefix("lock=") {
+            sim = sim
+                .with_edits(|m| {
+                    let c = m.coordinates.iter_mut().find(|c| c.name == coordinate);
+                    c.expect("the locked coordinate").locked = true;
+                })
+                .unwrap();
+        }
         let motion = sim
             .read_motion(
                 repo_root().join(run["motion"].as_str().unwrap()),

@@ -34,9 +34,9 @@ pub(crate) mod static_optimization;
 pub use analyze_tool::{analyze, AnalyzeOptions, AnalyzeResults, AssemblyMode};
 pub use coordinate_motion::{CoordinateMotion, MissingColumns, MotionOptions, MotionReport};
 pub use error::{AnalysisError, Result};
-pub use inverse_dynamics::{inverse_dynamics, InverseDynamicsOptions, InverseDynamicsResults};
+pub use inverse_dynamics::{InverseDynamicsOptions, InverseDynamicsResults};
 pub use muscle_analysis::Selection;
 pub use static_optimization::{
-    static_optimization, InfeasibleFrame, MissingForce, ReserveActuator, StaticOptimizationOptions,
+    InfeasibleFrame, MissingForce, ReserveActuator, StaticOptimizationOptions,
     StaticOptimizationResults,
 };

@@ -80,8 +80,10 @@ pub const RELAXED_ACCURACIES: &[f64] = &[1e-7, 1e-5];
 /// The configuration of every analysed frame of `motion` as AnalyzeTool gives it to its
 /// analyses (typed-model coordinate order): `passes − 1` tracking sweeps over every frame of
 /// the file (padding included) produce the targets, and a last sweep over the analysed frames
-/// tracks them (see [`crate::analyses::analyze_tool`]). A frame whose assembly fails keeps its
-/// targets (dependent coordinates from the previous solution) and is named in the warnings.
+/// tracks them (see [`crate::analyses::analyze_tool`]). Locked coordinates stay at their lock
+/// value (`default_value`) as OpenSim's `Coordinate::setValue` keeps them. A frame whose
+/// assembly fails keeps its targets (dependent coordinates from the previous solution) and is
+/// named in the warnings.
 pub(crate) fn tracked_configurations(
     model: &std::sync::Arc<crate::Model>,
     motion: &super::coordinate_motion::CoordinateMotion,
@@ -98,8 +100,21 @@ pub(crate) fn tracked_configurations(
             .map(|(i, c)| if c.dependent { previous[i] } else { targets[i] })
             .collect()
     };
+    // OpenSim's `Coordinate::setValue` refuses to move a locked coordinate, so the states it
+    // forms keep it at its lock value (the default value it was locked at by `initSystem`),
+    // whatever the motion's column says
+    let lock_values = |mut q: Vec<f64>| {
+        for (i, c) in model.coordinates().iter().enumerate() {
+            if c.locked {
+                q[i] = c.default_value;
+            }
+        }
+        q
+    };
     let ns = motion.num_sweep_frames();
-    let mut sweep: Vec<Vec<f64>> = (0..ns).map(|k| motion.sweep_q_frame(k).to_vec()).collect();
+    let mut sweep: Vec<Vec<f64>> = (0..ns)
+        .map(|k| lock_values(motion.sweep_q_frame(k).to_vec()))
+        .collect();
     for _ in 1..passes.max(1) {
         for (k, target) in sweep.iter_mut().enumerate() {
             st.set_time(motion.sweep_times[k]);

@@ -6,7 +6,7 @@
 //! What OpenSim computes (`Analyses/StaticOptimization.cpp`, `StaticOptimizationTarget.cpp`;
 //! behaviour 19), and so this module:
 //! * states: AnalyzeTool's (q assembled by its tracking, u the spline speeds with dependent
-//!   speeds 0, see [`super::analyze_tool`]);
+//!   speeds 0, see [`super::analyze_tool`]; a locked coordinate at its lock value, speed 0);
 //! * unknowns: one control per actuator of the force set (muscles, CoordinateActuators such as
 //!   reserves, PathActuators) whose `appliesForce` is true (`use_model_force_set`), in ForceSet
 //!   order, bounded by `[min_control, max_control]`;
@@ -55,6 +55,13 @@ use crate::dynamics::{ConstantControls, ForceWorkspace, Forward, ModelForces};
 use crate::forces::{ForceSet, ForceSetOptions, MuscleModel};
 use crate::simbody::{ForceInput, ForceModel, ForceOutput, SimbodyError, Stage};
 use crate::{Model, State};
+
+/// The header text of OpenSim's ForceReporter storage, as its file shows it.
+const FORCE_REPORTER_DESCRIPTION: &str = "\nThis file contains the forces exerted on a model \
+     during a simulation.\n\nA force is a generalized force, meaning that it can be either a \
+     force (N) or a torque (Nm).\n\nUnits are S.I. units (second, meters, Newtons, ...)\nIf the \
+     header above contains a line with 'inDegrees', this indicates whether rotational values \
+     are in degrees (yes) or radians (no).\n\n";
 
 /// A reserve actuator added to the model for the analysis (OpenSim: a `CoordinateActuator`
 /// in a `force_set_files` file appended to the model's force set).
@@ -154,8 +161,8 @@ pub struct StaticOptimizationResults {
     pub name: String,
     /// Controls per actuator (ForceSet order), `<name>_StaticOptimization_activation.sto`.
     pub activations: Table,
-    /// OpenSim's ForceReporter of the working model: actuators at xⱼFⱼ, the other forces at
-    /// their values, `<name>_StaticOptimization_force.sto`.
+    /// OpenSim's ForceReporter (`ModelForces`) of the working model: actuators at xⱼFⱼ, the
+    /// other forces at their values, `<name>_StaticOptimization_force.sto`.
     pub forces: Table,
     /// Frames the actuators cannot produce.
     pub infeasible: Vec<InfeasibleFrame>,
@@ -464,7 +471,9 @@ pub fn static_optimization(
         .iter()
         .map(|a| report_labels.iter().position(|l| *l == a.name))
         .collect();
-    let mut forces_table = Table::new("Forces", report_labels.clone());
+    activations.push_description_text("This file contains static optimization results.\n\n");
+    let mut forces_table = Table::new("ModelForces", report_labels.clone());
+    forces_table.push_description_text(FORCE_REPORTER_DESCRIPTION);
 
     let mut kst = State::new(model.clone()).map_err(|e| AnalysisError::Options(e.to_string()))?;
     let mut st = sys
@@ -486,7 +495,14 @@ pub fn static_optimization(
     for (k, qk) in configurations.iter().enumerate() {
         let started = Instant::now();
         let t = motion.times[k];
-        let uk = motion.u_frame(k);
+        // a locked coordinate's speed: 0 (Model::assemble projects it onto its lock)
+        let uk: Vec<f64> = motion
+            .u_frame(k)
+            .iter()
+            .zip(coords)
+            .map(|(&u, c)| if c.locked { 0.0 } else { u })
+            .collect();
+        let uk = uk.as_slice();
         let fail = |message: String| AnalysisError::Frame {
             frame: k,
             time: t,

@@ -6,9 +6,11 @@ use std::path::Path;
 
 use super::error::Result;
 use super::simulator::Simulator;
+use crate::analyses::inverse_dynamics::inverse_dynamics as run_inverse_dynamics;
+use crate::analyses::static_optimization::static_optimization as run_static_optimization;
 use crate::analyses::{
-    inverse_dynamics, static_optimization, AnalysisError, CoordinateMotion, InverseDynamicsOptions,
-    InverseDynamicsResults, StaticOptimizationOptions, StaticOptimizationResults,
+    AnalysisError, CoordinateMotion, InverseDynamicsOptions, InverseDynamicsResults,
+    StaticOptimizationOptions, StaticOptimizationResults,
 };
 
 impl Simulator {
@@ -26,7 +28,7 @@ impl Simulator {
             path: path.to_path_buf(),
             message: e.to_string(),
         })?;
-        Ok(inverse_dynamics(
+        Ok(run_inverse_dynamics(
             self.osim(),
             self.model(),
             &table,
@@ -44,7 +46,7 @@ impl Simulator {
         motion: &CoordinateMotion,
         options: &StaticOptimizationOptions,
     ) -> Result<StaticOptimizationResults> {
-        Ok(static_optimization(
+        Ok(run_static_optimization(
             self.osim(),
             self.model(),
             motion,

@@ -7,6 +7,8 @@ Writes into tests/reference/static_optimization/:
       (41 frames over 1 s), use_muscle_physiology = true, activation_exponent 2
   arm26_so_nophys_*  the same with use_muscle_physiology = false
   *_tight_*   the same with optimizer_convergence_criterion 1e-10 instead of OpenSim's 1e-4
+  arm26_so_locked_*  arm26 with r_shoulder_elev locked (model `arm26.osim#lock=r_shoulder_elev`:
+      edited in a scratch copy, no setup kept), criterion 1e-10
   arm26_so_reserves_*  with arm26_reserves.xml appended (force_set_files, replace_force_set =
       false): a CoordinateActuator on each coordinate, optimal force 10, controls unbounded
   info.json   what was run, model sha256s, the control bounds OpenSim used per actuator
@@ -49,6 +51,10 @@ CASES = [
     # reserves at the default criterion leave IPOPT ~5e-3 from the optimum: tight only
     ("arm26_so_reserves", "opensim-models/arm26.osim", ARM26_MOTION, "arm26_reserves.xml", True,
      1e-10),
+    # r_shoulder_elev locked (at its default 0): AnalyzeTool's assembly holds it there, and the
+    # shoulder is no row of the problem (isConstrained)
+    ("arm26_so_locked", "opensim-models/arm26.osim#lock=r_shoulder_elev", ARM26_MOTION, None,
+     True, 1e-10),
 ]
 # `static_optimization.py arms` (expensive: OpenSim takes ~1 s per ARMS frame)
 ARMS_CASES = [
@@ -73,15 +79,34 @@ def sha256(path):
         return hashlib.sha256(f.read()).hexdigest()
 
 
+def edited_model(model_rel, folder):
+    """`file#lock=coord`: the shared model with that coordinate locked, printed into `folder`
+    (not committed; the Rust test makes the same edit in memory). Returns (path, file)."""
+    file, _, edit = model_rel.partition("#")
+    path = os.path.join(MODELS_DIR, file)
+    if not edit:
+        return path, file
+    key, _, coordinate = edit.partition("=")
+    assert key == "lock", model_rel
+    m = osim.Model(path)
+    m.getCoordinateSet().get(coordinate).set_locked(True)
+    out = os.path.join(folder, os.path.basename(file))
+    m.printToXML(out)
+    return out, file
+
+
 def run_case(name, model_rel, motion_rel, reserves, physiology, criterion):
-    model = os.path.join(MODELS_DIR, model_rel)
+    scratch = tempfile.mkdtemp(prefix="handsim-so-model-")
+    model, model_file = edited_model(model_rel, scratch)
     motion = os.path.join(REPO, motion_rel)
     storage = osim.Storage(motion)
     t0, t1 = storage.getFirstTime(), storage.getLastTime()
     setup = os.path.join(OUT, f"{name}_setup.xml")
     tool = osim.AnalyzeTool()
     tool.setName(name)
-    tool.setModelFilename(os.path.relpath(model, OUT))
+    # an edited model lives in a scratch folder: its setup names it by absolute path and is
+    # not kept
+    tool.setModelFilename(os.path.relpath(model, OUT) if model_file == model_rel else model)
     tool.setCoordinatesFileName(os.path.relpath(motion, OUT))
     tool.setResultsDir("results")
     tool.setLowpassCutoffFrequency(-1.0)
@@ -131,14 +156,19 @@ def run_case(name, model_rel, motion_rel, reserves, physiology, criterion):
     finally:
         os.chdir(cwd)
         shutil.rmtree(work, ignore_errors=True)
+        shutil.rmtree(scratch, ignore_errors=True)
+    if model_file != model_rel:
+        os.remove(setup)
+        setup = None
     frames = osim.Storage(os.path.join(OUT, keep[0])).getSize()
     print(f"static_optimization.py: {name}: {frames} frames, OpenSim {1e3 * seconds / frames:.2f} ms "
           f"per frame ({seconds:.3f} s, AnalyzeTool set-up included)", file=sys.stderr)
-    return {"name": name, "model": model_rel, "model_sha256": sha256(model), "motion": motion_rel,
+    return {"name": name, "model": model_rel,
+            "model_sha256": sha256(os.path.join(MODELS_DIR, model_file)), "motion": motion_rel,
             "motion_sha256": sha256(motion),
             "reserves_sha256": sha256(os.path.join(OUT, reserves)) if reserves else None,
             "reserves": reserves, "use_muscle_physiology": physiology, "frames": frames,
-            "outputs": keep, "setup": os.path.basename(setup), "bounds": bounds,
+            "outputs": keep, "setup": setup and os.path.basename(setup), "bounds": bounds,
             "activation_exponent": 2.0, "optimizer_convergence_criterion": criterion,
             "optimizer_max_iterations": 100}
 
@@ -148,7 +178,7 @@ def check_inputs(cases, info_path):
     with open(info_path) as f:
         runs = {r["name"]: r for r in json.load(f)["runs"]}
     for name, model_rel, motion_rel, reserves, _, _ in cases:
-        model = os.path.join(MODELS_DIR, model_rel)
+        model = os.path.join(MODELS_DIR, model_rel.partition("#")[0])
         if not os.path.exists(model):
             print(f"SKIPPED: {model_rel} not found in {MODELS_DIR}", file=sys.stderr)
             continue
@@ -171,7 +201,7 @@ def main():
     os.makedirs(OUT, exist_ok=True)
     runs = []
     for case in cases:
-        if not os.path.exists(os.path.join(MODELS_DIR, case[1])):
+        if not os.path.exists(os.path.join(MODELS_DIR, case[1].partition("#")[0])):
             print(f"SKIPPED: {case[1]} not found in {MODELS_DIR}", file=sys.stderr)
             continue
         runs.append(run_case(*case))
