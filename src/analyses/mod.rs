@@ -15,9 +15,16 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
+//! The inverse analyses on the same motions — OpenSim's InverseDynamicsTool and its
+//! StaticOptimization analysis — are reached through the facade
+//! ([`crate::Simulator::inverse_dynamics`], [`crate::Simulator::static_optimization`]); their
+//! options and results are re-exported here.
+//!
 //! Modules: `coordinate_motion` (columns → q, degrees, GCV-spline speeds), `lowpass`
-//! (OpenSim's padding + IIR filter), `analyze_tool` (the per-frame loop), `muscle_analysis`,
-//! `body_kinematics`. Results are [`handsim_storage::Table`]s, written in OpenSim's legacy
+//! (OpenSim's padding + IIR filter), `analyze_tool` (the per-frame loop), `opensim_tracking`
+//! (AnalyzeTool's frame-to-frame assembly), `muscle_analysis`, `body_kinematics`,
+//! `inverse_dynamics` (InverseDynamicsTool), `static_optimization` (StaticOptimization),
+//! `reserve_actuators` (reserves from a force-set file). Results are [`handsim_storage::Table`]s, written in OpenSim's legacy
 //! `Storage` text layout by [`handsim_storage::write_legacy`].
 
 pub(crate) mod analyze_tool;
