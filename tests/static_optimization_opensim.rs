@@ -184,10 +184,13 @@ fn check_runs(info_file: &str) {
                 })
                 .unwrap();
         }
+        let mut motion_options = MotionOptions::default();
+        let lowpass = run["lowpass_cutoff_frequency"].as_f64().unwrap_or(-1.0);
+        motion_options.lowpass_hz = (lowpass >= 0.0).then_some(lowpass);
         let motion = sim
             .read_motion(
                 repo_root().join(run["motion"].as_str().unwrap()),
-                &MotionOptions::default(),
+                &motion_options,
             )
             .unwrap();
         let mut options = StaticOptimizationOptions::default();

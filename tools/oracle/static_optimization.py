@@ -7,6 +7,7 @@ Writes into tests/reference/static_optimization/:
       (41 frames over 1 s), use_muscle_physiology = true, activation_exponent 2
   arm26_so_nophys_*  the same with use_muscle_physiology = false
   *_tight_*   the same with optimizer_convergence_criterion 1e-10 instead of OpenSim's 1e-4
+  arm26_so_lowpass_*  with lowpass_cutoff_frequency_for_coordinates 6 Hz, criterion 1e-10
   arm26_so_locked_*  arm26 with r_shoulder_elev locked (model `arm26.osim#lock=r_shoulder_elev`:
       edited in a scratch copy, no setup kept), criterion 1e-10
   arm26_so_reserves_*  with arm26_reserves.xml appended (force_set_files, replace_force_set =
@@ -56,6 +57,9 @@ CASES = [
     ("arm26_so_locked", "opensim-models/arm26.osim#lock=r_shoulder_elev", ARM26_MOTION, None,
      True, 1e-10),
 ]
+# low-pass filtered coordinates (6 Hz; AnalyzeTool pads first and splines the padded states)
+LOWPASS = {"arm26_so_lowpass": 6.0}
+CASES.append(("arm26_so_lowpass", "opensim-models/arm26.osim", ARM26_MOTION, None, True, 1e-10))
 # `static_optimization.py arms` (expensive: OpenSim takes ~1 s per ARMS frame)
 ARMS_CASES = [
     ("arms_so", "arms/Hand_Wrist_Model_for_development.osim", "tools/motions/hand_opening.mot",
@@ -109,7 +113,7 @@ def run_case(name, model_rel, motion_rel, reserves, physiology, criterion):
     tool.setModelFilename(os.path.relpath(model, OUT) if model_file == model_rel else model)
     tool.setCoordinatesFileName(os.path.relpath(motion, OUT))
     tool.setResultsDir("results")
-    tool.setLowpassCutoffFrequency(-1.0)
+    tool.setLowpassCutoffFrequency(LOWPASS.get(name, -1.0))
     tool.setInitialTime(t0)
     tool.setFinalTime(t1)
     tool.setSolveForEquilibrium(False)
@@ -170,6 +174,7 @@ def run_case(name, model_rel, motion_rel, reserves, physiology, criterion):
             "reserves": reserves, "use_muscle_physiology": physiology, "frames": frames,
             "outputs": keep, "setup": setup and os.path.basename(setup), "bounds": bounds,
             "activation_exponent": 2.0, "optimizer_convergence_criterion": criterion,
+            "lowpass_cutoff_frequency": LOWPASS.get(name, -1.0),
             "optimizer_max_iterations": 100}
 
 
