@@ -196,6 +196,7 @@ fn check_runs(info_file: &str) {
         let mut options = StaticOptimizationOptions::default();
         options.name = Some(name.to_string());
         options.use_muscle_physiology = run["use_muscle_physiology"].as_bool().unwrap();
+        options.use_model_force_set = run["use_model_force_set"].as_bool().unwrap_or(true);
         if let Some(file) = run["reserves"].as_str() {
             options.reserves = ReserveActuator::read_force_set(&dir.join(file)).unwrap();
         }
@@ -351,4 +352,66 @@ fn a_motion_the_muscles_cannot_produce_is_reported_by_coordinate_and_time() {
         assert!(text.contains("misses") && text.contains(&format!("t = {}", f.time)));
     }
     eprintln!("{}", results.infeasible[0]);
+}
+
+/// `use_model_force_set = false` (OpenSim 4.6 crashes there, so no OpenSim reference): the
+/// muscles give way to `<coord>_actuator` CoordinateActuators of optimal force 1, the reserves
+/// (optimal force 10) stay, and with Σx² the optimum shares each required generalized force τ
+/// as x = τ/101 and x_reserve = 10τ/101. τ then equals OpenSim's inverse dynamics of the same
+/// motion up to the two tools' accelerations (InverseDynamicsTool differentiates the spline of q
+/// twice, StaticOptimization the spline of its derivative once, which differ most near the ends):
+/// within 1e-3 relative three frames or more from the ends, 1e-2 at them.
+#[test]
+fn without_the_model_force_set_coordinate_actuators_share_the_inverse_dynamics_forces() {
+    let Some(model) = shared_model("opensim-models/arm26.osim") else {
+        return;
+    };
+    let sim = Simulator::from_file(&model).unwrap();
+    let motion = sim
+        .read_motion(
+            reference_dir("inverse_dynamics").join("arm26_motion.mot"),
+            &MotionOptions::default(),
+        )
+        .unwrap();
+    let mut options = StaticOptimizationOptions::default();
+    options.use_model_force_set = false;
+    options.reserves = ReserveActuator::read_force_set(
+        &reference_dir("static_optimization").join("arm26_reserves.xml"),
+    )
+    .unwrap();
+    let r = sim.static_optimization(&motion, &options).unwrap();
+    assert_eq!(
+        r.activations.labels(),
+        [
+            "r_shoulder_elev_actuator",
+            "r_elbow_flex_actuator",
+            "shoulder_reserve",
+            "elbow_reserve"
+        ]
+    );
+    let id =
+        handsim_storage::read_file(reference_dir("inverse_dynamics").join("arm26_id.sto")).unwrap();
+    let (mut worst, mut interior): (f64, f64) = (0.0, 0.0);
+    for c in 0..2 {
+        let (x, reserve, tau) = (
+            r.activations.column(c).unwrap(),
+            r.activations.column(c + 2).unwrap(),
+            id.column(c).unwrap(),
+        );
+        let scale = tau.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for k in 0..tau.len() {
+            assert!((10.0 * x[k] - reserve[k]).abs() <= 1e-9 * reserve[k].abs().max(1e-9));
+            let d = (x[k] + 10.0 * reserve[k] - tau[k]).abs() / scale;
+            worst = worst.max(d);
+            if (3..tau.len() - 3).contains(&k) {
+                interior = interior.max(d);
+            }
+        }
+    }
+    eprintln!(
+        "static optimisation vs inverse dynamics: worst {worst:.3e} (column-relative), \
+         {interior:.3e} three frames or more from the ends"
+    );
+    assert!(interior <= 1e-3, "{interior:e}");
+    assert!(worst <= 1e-2, "{worst:e}");
 }

@@ -96,6 +96,13 @@ pub struct StaticOptimizationOptions {
     pub optimizer_max_iterations: usize,
     /// Reserve actuators appended to the force set.
     pub reserves: Vec<ReserveActuator>,
+    /// `use_model_force_set` (default true): the model's actuators take part. False: as
+    /// OpenSim, the muscles are replaced by one CoordinateActuator per free coordinate
+    /// (`<coord>_actuator`, optimal force 1, unbounded; multibody-tree order, first in the force
+    /// set), the model's other forces and actuators (reserves included) kept after them.
+    /// (Not compared with OpenSim: OpenSim 4.6's AnalyzeTool crashes with a segmentation
+    /// fault on arm26 with this setting.)
+    pub use_model_force_set: bool,
     /// AnalyzeTool's assembly sweeps (2, see [`super::AnalyzeOptions::assembly_passes`]).
     pub assembly_passes: usize,
 }
@@ -109,6 +116,7 @@ impl Default for StaticOptimizationOptions {
             optimizer_convergence_criterion: 1e-4,
             optimizer_max_iterations: 100,
             reserves: Vec::new(),
+            use_model_force_set: true,
             assembly_passes: 2,
         }
     }
@@ -255,6 +263,37 @@ pub(crate) fn with_reserves(osim: &OsimModel, reserves: &[ReserveActuator]) -> R
     Ok(m)
 }
 
+/// OpenSim's `use_model_force_set = false` (`CoordinateActuator::
+/// CreateForceSetOfCoordinateActuatorsForModel(s, model, 1, false)` then the non-muscle forces
+/// appended back): a CoordinateActuator `<coord>_actuator` of optimal force 1 and unbounded
+/// controls per coordinate that is not locked, prescribed or dependent (multibody-tree order),
+/// followed by the model's forces that are no muscle.
+fn coordinate_actuators_for_muscles(osim: &OsimModel, model: &Model) -> OsimModel {
+    let coords = model.coordinates();
+    let mut free: Vec<usize> = (0..coords.len())
+        .filter(|&i| !(coords[i].locked || coords[i].prescribed || coords[i].dependent))
+        .collect();
+    free.sort_by_key(|&i| coords[i].u_index);
+    let mut m = osim.clone();
+    m.forces = free
+        .iter()
+        .map(|&i| Force {
+            name: format!("{}_actuator", osim.coordinates[i].name),
+            applies_force: true,
+            kind: ForceKind::CoordinateActuator(CoordinateActuator {
+                actuator: ActuatorCommon {
+                    optimal_force: 1.0,
+                    min_control: f64::NEG_INFINITY,
+                    max_control: f64::INFINITY,
+                },
+                coordinate: i,
+            }),
+        })
+        .chain(osim.forces.iter().filter(|f| !f.is_muscle()).cloned())
+        .collect();
+    m
+}
+
 /// The actuators of the working model, ForceSet order (disabled ones left out, as OpenSim
 /// removes them).
 fn actuators(
@@ -383,7 +422,10 @@ pub fn static_optimization(
             "activation_exponent must be a finite number > 1, got {p}"
         )));
     }
-    let working = with_reserves(osim, &options.reserves)?;
+    let mut working = with_reserves(osim, &options.reserves)?;
+    if !options.use_model_force_set {
+        working = coordinate_actuators_for_muscles(&working, model);
+    }
     let build = |m: &OsimModel| {
         ForceSet::build(m, model, &ForceSetOptions::default())
             .map_err(|e| AnalysisError::Options(format!("forces of the model: {e}")))
