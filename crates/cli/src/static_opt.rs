@@ -33,6 +33,10 @@ pub struct Args {
     /// instead of OpenSim's `use_muscle_physiology`.
     #[arg(long)]
     pub ignore_muscle_physiology: bool,
+    /// OpenSim's `use_model_force_set = false`: the muscles are replaced by one
+    /// CoordinateActuator per free coordinate (`<coord>_actuator`, optimal force 1, unbounded).
+    #[arg(long)]
+    pub no_model_force_set: bool,
     /// Low-pass cut-off frequency (Hz) for the coordinates, OpenSim's IIR filter after padding.
     #[arg(long, value_name = "HZ")]
     pub lowpass: Option<f64>,
@@ -65,6 +69,7 @@ pub fn run(args: &Args) -> Result<(), String> {
     so.name = args.name.clone();
     so.activation_exponent = args.activation_exponent;
     so.use_muscle_physiology = !args.ignore_muscle_physiology;
+    so.use_model_force_set = !args.no_model_force_set;
     if let Some(file) = &args.reserves {
         so.reserves = ReserveActuator::read_force_set(file).map_err(|e| e.to_string())?;
     }
