@@ -4,7 +4,8 @@
 //!
 //! Per frame k (OpenSim `SimbodyEngine::formCompleteStorages` then `AnalyzeTool::run`):
 //! 1. q ← the motion's q(t_k), u ← the spline speeds u(t_k) (every coordinate, dependent ones
-//!    at 0 when the file has no column for them), time ← t_k;
+//!    at 0 when the file has no column for them; a locked coordinate stays at its lock value
+//!    whatever its column says, behaviour 62), time ← t_k;
 //! 2. `Model::assemble` (couplers, locks, loops; independent coordinates tracked at their
 //!    values). OpenSim runs over the motion twice (once while forming the states, once in the
 //!    analysis loop, the second pass targeting the first pass's q), and each assembly starts
@@ -31,7 +32,7 @@ use super::body_kinematics;
 use super::coordinate_motion::CoordinateMotion;
 use super::error::{AnalysisError, Result};
 use super::muscle_analysis::{self, Selection};
-use super::opensim_tracking::Tracker;
+use super::opensim_tracking::{with_lock_values, Tracker};
 
 /// How each frame's configuration is assembled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -406,8 +407,9 @@ impl<'a> Plan<'a> {
                 .map_err(|e| fail_at(range.start, format!("initial assembly failed: {e}")))?;
             // first sweeps: every frame of the file (padding included), as formCompleteStorages
             let ns = motion.num_sweep_frames();
-            let mut sweep: Vec<Vec<f64>> =
-                (0..ns).map(|k| motion.sweep_q_frame(k).to_vec()).collect();
+            let mut sweep: Vec<Vec<f64>> = (0..ns)
+                .map(|k| with_lock_values(model, motion.sweep_q_frame(k).to_vec()))
+                .collect();
             for _ in 1..self.options.assembly_passes.max(1) {
                 for (k, target) in sweep.iter_mut().enumerate() {
                     st.set_time(motion.sweep_times[k]);
@@ -475,11 +477,12 @@ impl<'a> Plan<'a> {
                     }
                 }
             } else {
-                st.set_all_q(motion.q_frame(k))
+                st.set_all_q(&with_lock_values(model, motion.q_frame(k).to_vec()))
                     .map_err(|e| fail(e.to_string()))?;
                 for _ in 0..self.options.assembly_passes {
                     if let Err(e) = st.assemble() {
-                        let (_, w) = give_up(&mut st, k, time, motion.q_frame(k), &previous, &e)?;
+                        let targets = with_lock_values(model, motion.q_frame(k).to_vec());
+                        let (_, w) = give_up(&mut st, k, time, &targets, &previous, &e)?;
                         warnings.push(w);
                         break;
                     }

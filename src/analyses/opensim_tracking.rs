@@ -77,6 +77,19 @@ impl Tracker {
 /// (Simbody's constraint tolerance is a tenth of the accuracy: 1e-8, 1e-6).
 pub const RELAXED_ACCURACIES: &[f64] = &[1e-7, 1e-5];
 
+/// `q` (typed-model order) with every locked coordinate at its lock value. OpenSim's
+/// `Coordinate::setValue` refuses to move a locked coordinate, so the states AnalyzeTool forms
+/// keep it at the value `initSystem` locked it at (its `default_value`), whatever the motion's
+/// column says (behaviour 62).
+pub(crate) fn with_lock_values(model: &crate::Model, mut q: Vec<f64>) -> Vec<f64> {
+    for (i, c) in model.coordinates().iter().enumerate() {
+        if c.locked {
+            q[i] = c.default_value;
+        }
+    }
+    q
+}
+
 /// The configuration of every analysed frame of `motion` as AnalyzeTool gives it to its
 /// analyses (typed-model coordinate order): `passes − 1` tracking sweeps over every frame of
 /// the file (padding included) produce the targets, and a last sweep over the analysed frames
@@ -100,17 +113,7 @@ pub(crate) fn tracked_configurations(
             .map(|(i, c)| if c.dependent { previous[i] } else { targets[i] })
             .collect()
     };
-    // OpenSim's `Coordinate::setValue` refuses to move a locked coordinate, so the states it
-    // forms keep it at its lock value (the default value it was locked at by `initSystem`),
-    // whatever the motion's column says
-    let lock_values = |mut q: Vec<f64>| {
-        for (i, c) in model.coordinates().iter().enumerate() {
-            if c.locked {
-                q[i] = c.default_value;
-            }
-        }
-        q
-    };
+    let lock_values = |q: Vec<f64>| with_lock_values(model, q);
     let ns = motion.num_sweep_frames();
     let mut sweep: Vec<Vec<f64>> = (0..ns)
         .map(|k| lock_values(motion.sweep_q_frame(k).to_vec()))

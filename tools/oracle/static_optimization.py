@@ -9,7 +9,9 @@ Writes into tests/reference/static_optimization/:
   *_tight_*   the same with optimizer_convergence_criterion 1e-10 instead of OpenSim's 1e-4
   arm26_so_lowpass_*  with lowpass_cutoff_frequency_for_coordinates 6 Hz, criterion 1e-10
   arm26_so_locked_*  arm26 with r_shoulder_elev locked (model `arm26.osim#lock=r_shoulder_elev`:
-      edited in a scratch copy, no setup kept), criterion 1e-10
+      edited in a scratch copy, no setup kept), criterion 1e-10, with a MuscleAnalysis:
+      arm26_so_locked_MuscleAnalysis_Length.sto (the shoulder stays at its lock value 0 although
+      the motion moves it)
   arm26_so_reserves_*  with arm26_reserves.xml appended (force_set_files, replace_force_set =
       false): a CoordinateActuator on each coordinate, optimal force 10, controls unbounded
   info.json   what was run, model sha256s, the control bounds OpenSim used per actuator
@@ -57,6 +59,8 @@ CASES = [
     ("arm26_so_locked", "opensim-models/arm26.osim#lock=r_shoulder_elev", ARM26_MOTION, None,
      True, 1e-10),
 ]
+# cases that also record MuscleAnalysis lengths
+WITH_MUSCLE_ANALYSIS = {"arm26_so_locked"}
 # low-pass filtered coordinates (6 Hz; AnalyzeTool pads first and splines the padded states)
 LOWPASS = {"arm26_so_lowpass": 6.0}
 CASES.append(("arm26_so_lowpass", "opensim-models/arm26.osim", ARM26_MOTION, None, True, 1e-10))
@@ -132,6 +136,16 @@ def run_case(name, model_rel, motion_rel, reserves, physiology, criterion):
     so.setConvergenceCriterion(criterion)
     so.setMaxIterations(100)
     tool.getAnalysisSet().cloneAndAppend(so)
+    if name in WITH_MUSCLE_ANALYSIS:
+        # what AnalyzeTool poses: the muscle lengths (a locked coordinate ignores its column)
+        ma = osim.MuscleAnalysis()
+        ma.setName("MuscleAnalysis")
+        ma.setStepInterval(1)
+        every = osim.ArrayStr()
+        every.append("all")
+        ma.setMuscles(every)
+        ma.setComputeMoments(False)
+        tool.getAnalysisSet().cloneAndAppend(ma)
     tool.printToXML(setup)
 
     work = tempfile.mkdtemp(prefix="handsim-so-")
@@ -155,6 +169,8 @@ def run_case(name, model_rel, motion_rel, reserves, physiology, criterion):
         if not ok:
             sys.exit(f"static_optimization.py: AnalyzeTool.run() failed for {name}")
         keep = [f"{name}_StaticOptimization_activation.sto", f"{name}_StaticOptimization_force.sto"]
+        if name in WITH_MUSCLE_ANALYSIS:
+            keep.append(f"{name}_MuscleAnalysis_Length.sto")
         for f in keep:
             shutil.copy(os.path.join(work, f), os.path.join(OUT, f))
     finally:
