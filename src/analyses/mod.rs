@@ -15,20 +15,35 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 //!
+//! The inverse analyses on the same motions — OpenSim's InverseDynamicsTool and its
+//! StaticOptimization analysis — are reached through the facade
+//! ([`crate::Simulator::inverse_dynamics`], [`crate::Simulator::static_optimization`]); their
+//! options and results are re-exported here.
+//!
 //! Modules: `coordinate_motion` (columns → q, degrees, GCV-spline speeds), `lowpass`
-//! (OpenSim's padding + IIR filter), `analyze_tool` (the per-frame loop), `muscle_analysis`,
-//! `body_kinematics`. Results are [`handsim_storage::Table`]s, written in OpenSim's legacy
+//! (OpenSim's padding + IIR filter), `analyze_tool` (the per-frame loop), `opensim_tracking`
+//! (AnalyzeTool's frame-to-frame assembly), `muscle_analysis`, `body_kinematics`,
+//! `inverse_dynamics` (InverseDynamicsTool), `static_optimization` (StaticOptimization),
+//! `reserve_actuators` (reserves from a force-set file). Results are [`handsim_storage::Table`]s, written in OpenSim's legacy
 //! `Storage` text layout by [`handsim_storage::write_legacy`].
 
 pub(crate) mod analyze_tool;
 pub(crate) mod body_kinematics;
 pub(crate) mod coordinate_motion;
 mod error;
+pub(crate) mod inverse_dynamics;
 pub(crate) mod lowpass;
 pub(crate) mod muscle_analysis;
 pub(crate) mod opensim_tracking;
+mod reserve_actuators;
+pub(crate) mod static_optimization;
 
 pub use analyze_tool::{analyze, AnalyzeOptions, AnalyzeResults, AssemblyMode};
 pub use coordinate_motion::{CoordinateMotion, MissingColumns, MotionOptions, MotionReport};
 pub use error::{AnalysisError, Result};
+pub use inverse_dynamics::{InverseDynamicsOptions, InverseDynamicsResults};
 pub use muscle_analysis::Selection;
+pub use static_optimization::{
+    InfeasibleFrame, MissingForce, ReserveActuator, StaticOptimizationOptions,
+    StaticOptimizationResults,
+};
