@@ -317,6 +317,10 @@ pub struct AddElasticFoundationSpec {
     pub name: Name,
     /// m/s (default 0.01).
     pub transition_velocity: Option<Spanned<Number>>,
+    /// One force per other geometry instead of one force for all: each `<name>_<geometry>`
+    /// holds that geometry and this one (each with its block's parameters), so only the pairs
+    /// with this surface are tested for contact and each body's record holds one contact.
+    pub pairs_with: Option<Name>,
     /// Parameter blocks.
     pub contacts: Vec<Spanned<ContactBlockSpec>>,
 }

@@ -2,7 +2,7 @@
 //! settings, outputs, free parameters, objective terms and optimiser settings.
 
 use handsim_optim::{AnnealingSettings, CmaesSettings};
-use handsim_osim::{FrameRef, Model};
+use handsim_osim::{ForceKind, FrameRef, Model};
 use serde::Serialize;
 
 use crate::controls::{ControlTable, ControlValue};
@@ -58,15 +58,14 @@ pub enum OutputKind {
         /// Frame of the components.
         expressed_in: FrameRef,
     },
-    /// Normal force of contact force `force` on `geometry` against `against`.
+    /// Normal force on each of `geometry` against the surface `against`, summed.
     ContactNormal {
-        /// Index into `Model::forces`.
-        force: usize,
-        /// Index into `Model::contact_geometry`.
+        /// Index into `Model::contact_geometry` of the instrumented surface.
         against: usize,
-        /// Indices into `Model::contact_geometry` summed.
-        geometry: Vec<usize>,
-        /// Named subsets reported separately.
+        /// The surfaces summed, each with the contact forces whose records give its load.
+        geometry: Vec<ContactSource>,
+        /// Named subsets reported separately (indices into `Model::contact_geometry`, each one
+        /// of `geometry`).
         groups: Vec<(String, Vec<usize>)>,
     },
     /// Force of constraint `constraint`, expressed in `expressed_in`.
@@ -76,6 +75,19 @@ pub enum OutputKind {
         /// Frame of the components.
         expressed_in: FrameRef,
     },
+}
+
+/// One surface of a `contact_normal` output and where its load is recorded.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ContactSource {
+    /// Index into `Model::contact_geometry`.
+    pub geometry: usize,
+    /// Indices into `Model::forces` of the contact forces holding both this geometry and the
+    /// output's `against` surface: the one force named by `force`, or every member of the
+    /// family `force` names (`<force>_<geometry>`, from `add_elastic_foundation` with
+    /// `pairs_with`) that holds both. No other geometry of these forces is on this one's body,
+    /// so each force's record of the body is the load on this surface alone.
+    pub forces: Vec<usize>,
 }
 
 /// An output component reference (`output` or `output.component`).
@@ -315,27 +327,38 @@ pub(crate) fn outputs(task: &Task, model: &Model) -> Result<Vec<Output>, TaskErr
                 components(&w.components, axis, angle),
             )
         } else if let Some(c) = &spec.contact_normal {
-            let force = model.force_index(c.force.get_ref()).ok_or_else(|| {
-                unknown(
-                    task,
-                    f,
-                    &c.force,
-                    "force",
-                    model.forces.iter().map(|x| x.name.as_str()).collect(),
-                )
-            })?;
             let against = geom(&c.against)?;
-            let geometry = c.geometry.iter().map(geom).collect::<Result<Vec<_>, _>>()?;
+            let mut geometry = Vec::new();
+            for n in &c.geometry {
+                let g = geom(n)?;
+                let forces = contact_forces_of(task, f, model, &c.force, g, against)?;
+                for &k in &forces {
+                    shares_no_body(task, f, model, n, g, k)?;
+                }
+                geometry.push(ContactSource { geometry: g, forces });
+            }
             let mut groups = Vec::new();
             for (g, members) in &c.groups {
-                groups.push((
-                    g.get_ref().clone(),
-                    members.iter().map(geom).collect::<Result<Vec<_>, _>>()?,
-                ));
+                let mut list = Vec::new();
+                for m in members {
+                    let i = geom(m)?;
+                    if !geometry.iter().any(|s| s.geometry == i) {
+                        return Err(TaskError::at(
+                            ErrorKind::InvalidValue,
+                            &task.at(f, m),
+                            format!(
+                                "group {:?}: {:?} is not one of this output's `geometry`",
+                                g.get_ref(),
+                                m.get_ref()
+                            ),
+                        ));
+                    }
+                    list.push(i);
+                }
+                groups.push((g.get_ref().clone(), list));
             }
             (
                 OutputKind::ContactNormal {
-                    force,
                     against,
                     geometry,
                     groups,
@@ -379,6 +402,120 @@ pub(crate) fn outputs(task: &Task, model: &Model) -> Result<Vec<Output>, TaskErr
         });
     }
     Ok(out)
+}
+
+/// Whether contact force `k` holds geometry `g`.
+fn holds(model: &Model, k: usize, g: usize) -> bool {
+    match &model.forces[k].kind {
+        ForceKind::ElasticFoundation(c) | ForceKind::HuntCrossley(c) => {
+            c.parameters.iter().any(|p| p.geometry.contains(&g))
+        }
+        _ => false,
+    }
+}
+
+/// The contact forces `name` gives for surface `g` against `against`: the force of that name,
+/// or the members `<name>_*` of the family it names that hold both surfaces.
+fn contact_forces_of(
+    task: &Task,
+    file: usize,
+    model: &Model,
+    name: &Name,
+    g: usize,
+    against: usize,
+) -> Result<Vec<usize>, TaskError> {
+    let n = name.get_ref();
+    let is_contact = |k: usize| {
+        matches!(
+            model.forces[k].kind,
+            ForceKind::ElasticFoundation(_) | ForceKind::HuntCrossley(_)
+        )
+    };
+    let gname = &model.contact_geometry[g].name;
+    let aname = &model.contact_geometry[against].name;
+    if let Some(k) = model.force_index(n) {
+        if !is_contact(k) {
+            return Err(TaskError::at(
+                ErrorKind::InvalidValue,
+                &task.at(file, name),
+                format!("force {n:?} is not a contact force"),
+            ));
+        }
+        if !(holds(model, k, g) && holds(model, k, against)) {
+            return Err(TaskError::at(
+                ErrorKind::InvalidValue,
+                &task.at(file, name),
+                format!("contact force {n:?} does not hold both {gname:?} and {aname:?}"),
+            ));
+        }
+        return Ok(vec![k]);
+    }
+    let prefix = format!("{n}_");
+    let family: Vec<usize> = (0..model.forces.len())
+        .filter(|&k| is_contact(k) && model.forces[k].name.starts_with(&prefix))
+        .collect();
+    if family.is_empty() {
+        return Err(unknown(
+            task,
+            file,
+            name,
+            "contact force or family of contact forces",
+            model
+                .forces
+                .iter()
+                .enumerate()
+                .filter(|(k, _)| is_contact(*k))
+                .map(|(_, x)| x.name.as_str())
+                .collect(),
+        ));
+    }
+    let forces: Vec<usize> = family
+        .into_iter()
+        .filter(|&k| holds(model, k, g) && holds(model, k, against))
+        .collect();
+    if forces.is_empty() {
+        return Err(TaskError::at(
+            ErrorKind::InvalidValue,
+            &task.at(file, name),
+            format!("no force of the family {n:?} holds both {gname:?} and {aname:?}"),
+        ));
+    }
+    Ok(forces)
+}
+
+/// A contact force records one load per body: refuse a surface that shares its body with
+/// another geometry of the same force (its record could not be separated).
+fn shares_no_body(
+    task: &Task,
+    file: usize,
+    model: &Model,
+    at: &Name,
+    g: usize,
+    k: usize,
+) -> Result<(), TaskError> {
+    let body = |i: usize| model.base_frame(model.contact_geometry[i].frame);
+    let (ForceKind::ElasticFoundation(c) | ForceKind::HuntCrossley(c)) = &model.forces[k].kind else {
+        return Ok(());
+    };
+    let other = c
+        .parameters
+        .iter()
+        .flat_map(|p| p.geometry.iter().copied())
+        .find(|&o| o != g && body(o) == body(g));
+    match other {
+        None => Ok(()),
+        Some(o) => Err(TaskError::at(
+            ErrorKind::InvalidValue,
+            &task.at(file, at),
+            format!(
+                "{:?} shares its body with {:?} in contact force {:?}: the force's record of that \
+                 body mixes both (use add_elastic_foundation with pairs_with, one force per pair)",
+                model.contact_geometry[g].name,
+                model.contact_geometry[o].name,
+                model.forces[k].name
+            ),
+        )),
+    }
 }
 
 fn output_ref(

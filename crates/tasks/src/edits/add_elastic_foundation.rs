@@ -1,6 +1,13 @@
 //! `add_elastic_foundation`: an `ElasticFoundationForce` whose stiffness is given or computed
 //! from material layers in series (k = 1/Σ hᵢ/Mᵢ, M the plane-strain or confined-compression
 //! modulus).
+//!
+//! With `pairs_with = "<geometry>"` the edit adds one force per other listed geometry instead,
+//! `<name>_<geometry>`, holding that geometry and the `pairs_with` one (each with the
+//! parameters of its own block). Why: one force holding a dynamometer and twelve skins makes
+//! Simbody test every pair, so neighbouring skins of a finger press on each other, and a body's
+//! record mixes its contacts; one force per pair (OpenSim practice for hand contact) tests only
+//! the pairs with the instrumented surface and gives each body one record per contact.
 
 use handsim_mesh::{elastic_foundation_stiffness, series_stiffness, ElasticMaterial, LayerModulus};
 use handsim_osim::{ContactForce, ContactParameters, Force, ForceKind};
@@ -15,6 +22,7 @@ pub(crate) fn add(
     ed: &mut Editor<'_>,
     spec: &AddElasticFoundationSpec,
 ) -> Result<Vec<String>, TaskError> {
+    // The family name stays free too, so that an output naming it is unambiguous.
     ed.fresh_name(&spec.name, "add_elastic_foundation")?;
     let mut parameters = Vec::new();
     let mut changes = Vec::new();
@@ -108,20 +116,97 @@ pub(crate) fn add(
             viscous_friction: f(b.viscous_friction),
         });
     }
+    let transition_velocity = spec
+        .transition_velocity
+        .as_ref()
+        .map_or(0.01, |v| v.get_ref().0);
+    let Some(partner) = &spec.pairs_with else {
+        push_force(ed, spec.name.get_ref().clone(), transition_velocity, parameters);
+        changes.insert(
+            0,
+            format!("added ElasticFoundationForce {}", spec.name.get_ref()),
+        );
+        return Ok(changes);
+    };
+    let partner_block = parameters
+        .iter()
+        .position(|p| {
+            p.geometry
+                .iter()
+                .any(|&g| &ed.model.contact_geometry[g].name == partner.get_ref())
+        })
+        .ok_or_else(|| {
+            ed.err(
+                ErrorKind::UnknownName,
+                partner,
+                format!(
+                    "add_elastic_foundation: pairs_with {:?} is not listed in any contact block",
+                    partner.get_ref()
+                ),
+            )
+        })?;
+    let p = parameters[partner_block]
+        .geometry
+        .iter()
+        .copied()
+        .find(|&g| &ed.model.contact_geometry[g].name == partner.get_ref())
+        .expect("found above");
+    let mut added = Vec::new();
+    for (b, block) in parameters.iter().enumerate() {
+        for &g in block.geometry.iter().filter(|&&g| g != p) {
+            let name = format!(
+                "{}_{}",
+                spec.name.get_ref(),
+                ed.model.contact_geometry[g].name
+            );
+            ed.fresh_name(
+                &toml::Spanned::new(spec.name.span(), name.clone()),
+                "add_elastic_foundation",
+            )?;
+            let pair = if b == partner_block {
+                vec![ContactParameters {
+                    geometry: vec![p, g],
+                    ..block.clone()
+                }]
+            } else {
+                let other = ContactParameters {
+                    geometry: vec![p],
+                    ..parameters[partner_block].clone()
+                };
+                let own = ContactParameters {
+                    geometry: vec![g],
+                    ..block.clone()
+                };
+                vec![other, own]
+            };
+            push_force(ed, name.clone(), transition_velocity, pair);
+            added.push(name);
+        }
+    }
+    changes.insert(
+        0,
+        format!(
+            "added {} ElasticFoundationForces pairing {:?} with each other surface: {}",
+            added.len(),
+            partner.get_ref(),
+            added.join(", ")
+        ),
+    );
+    Ok(changes)
+}
+
+fn push_force(
+    ed: &mut Editor<'_>,
+    name: String,
+    transition_velocity: f64,
+    parameters: Vec<ContactParameters>,
+) {
     ed.model.forces.push(Force {
-        name: spec.name.get_ref().clone(),
+        name,
         applies_force: true,
         kind: ForceKind::ElasticFoundation(ContactForce {
-            transition_velocity: spec
-                .transition_velocity
-                .as_ref()
-                .map_or(0.01, |v| v.get_ref().0),
+            transition_velocity,
             parameters,
         }),
     });
-    changes.insert(
-        0,
-        format!("added ElasticFoundationForce {}", spec.name.get_ref()),
-    );
-    Ok(changes)
 }
