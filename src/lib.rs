@@ -32,6 +32,7 @@
 //! | [`forces`] | the ForceSet: muscles, passive and coordinate forces, actuators, ligaments |
 //! | [`dynamics`] | forward dynamics: runs, controls, setups, reaction loads, reports |
 //! | [`analyses`] | AnalyzeTool: MuscleAnalysis, BodyKinematics, motions |
+//! | [`task`] | task files run end to end: [`task::TaskRunner`], outputs, objective, `report.json` |
 //! | [`simbody`] | the safe face of the Simbody shim (no FFI types escape it) |
 #![warn(missing_docs)]
 
@@ -41,6 +42,7 @@ pub mod facade;
 pub mod forces;
 pub mod model;
 pub mod simbody;
+pub mod task;
 
 pub use facade::{
     shared_models_dir, Error, ForwardRun, InitialActivation, MuscleOutput, OpenOptions, Posture,

@@ -64,6 +64,9 @@ pub enum Error {
     /// A forward run failed; the trajectory up to the last good step is kept.
     #[error(transparent)]
     Simulation(Box<SimulationFailure>),
+    /// A task file could not be loaded or applied (located: `file:line:column: key: message`).
+    #[error(transparent)]
+    Task(#[from] handsim_tasks::TaskError),
     /// Writing an output file failed.
     #[error("writing {}: {message}", path.display())]
     Write {

@@ -15,6 +15,9 @@
 //! * `handsim bench forward --setup S.json [--final-time T] [--compare-opensim]` — a forward
 //!   run timed side by side with OpenSim (see [`bench_forward`]).
 //!
+//! * `handsim task show TASK` / `handsim task run TASK (--controls F.json | --controls-at V)
+//!   --out DIR` — a task file applied, and run end to end (see [`task`]).
+//!
 //! Errors are printed as `error: <located message>` on stderr with exit code 2.
 #![warn(missing_docs)]
 
@@ -25,6 +28,7 @@ mod check;
 mod forward;
 mod inspect;
 mod opensim_script;
+mod task;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -74,6 +78,9 @@ enum Command {
     /// Benchmarks against OpenSim.
     #[command(subcommand)]
     Bench(BenchCommand),
+    /// Task files (handsim-task-1): show the applied task, run it.
+    #[command(subcommand)]
+    Task(task::TaskCommand),
 }
 
 #[derive(Subcommand, Debug)]
@@ -98,6 +105,7 @@ fn main() -> ExitCode {
         Command::Check { dir, json } => check::run(&dir, json),
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
         Command::Bench(BenchCommand::Forward(args)) => bench_forward::run_forward(&args),
+        Command::Task(command) => task::run(&command),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
