@@ -38,6 +38,9 @@ pub struct TaskResult {
     /// max |q − q0| (degrees) of the coordinates the posture terms name (else `flexion` and
     /// `deviation`), by name.
     pub wrist_drift_deg: Vec<(String, f64)>,
+    /// The weld grip definition: `(output, column)` of the component the objective's first
+    /// `mean` term on a `weld_reaction` output names, else that output's first component.
+    pub grip_weld: Option<(String, String)>,
     /// Every control (free and fixed) and the value it had.
     pub controls: Vec<(String, f64)>,
     /// Wall time of the whole run, outputs included (s).
@@ -63,17 +66,20 @@ impl TaskResult {
         Some(time_mean(&self.times, c))
     }
 
-    /// Mean grip force (N) by the two definitions: the first `weld_reaction` output's first
-    /// component, and the first `contact_normal` output's total.
+    /// Mean grip force (N) by the two definitions: the weld component
+    /// ([`TaskResult::grip_weld`]), and the first `contact_normal` output's total.
     pub fn grip_force_mean(&self) -> (Option<f64>, Option<f64>) {
-        let first = |kind: &str| {
-            self.outputs
-                .iter()
-                .find(|o| o.kind == kind)
-                .and_then(|o| o.columns.first())
-                .map(|c| time_mean(&self.times, &c.1))
-        };
-        (first("weld_reaction"), first("contact_normal"))
+        let weld = self
+            .grip_weld
+            .as_ref()
+            .and_then(|(o, c)| self.mean(o, c));
+        let contact = self
+            .outputs
+            .iter()
+            .find(|o| o.kind == "contact_normal")
+            .and_then(|o| o.columns.first())
+            .map(|c| time_mean(&self.times, &c.1));
+        (weld, contact)
     }
 
     /// Each group's share of the first `contact_normal` output's mean total (percent).

@@ -7,7 +7,9 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use handsim_tasks::{apply_task, load_task, AppliedTask, ApplyOptions, ControlValue};
+use handsim_tasks::{
+    apply_task, load_task, AppliedTask, ApplyOptions, ControlValue, OutputKind, Term,
+};
 
 use super::objective::{drift_coordinates, max_drift_deg, term_values, FAILED_RUN_OBJECTIVE};
 use super::outputs::{evaluate, plan_outputs, OutputPlan};
@@ -271,6 +273,7 @@ impl TaskRunner {
             })
             .collect();
         Ok(TaskResult {
+            grip_weld: self.grip_weld(),
             task: a.name.clone(),
             task_file: self.task_file.clone(),
             model: self.model_path.clone(),
@@ -284,6 +287,26 @@ impl TaskRunner {
             wall_time_s: start.elapsed().as_secs_f64(),
             trajectory,
         })
+    }
+}
+
+impl TaskRunner {
+    /// `(output, component)` of the weld grip definition (see [`TaskResult::grip_weld`]).
+    fn grip_weld(&self) -> Option<(String, String)> {
+        let outs = &self.applied.outputs;
+        let is_weld = |k: usize| {
+            outs.get(k)
+                .is_some_and(|o| matches!(o.kind, OutputKind::WeldReaction { .. }))
+        };
+        let named = self.applied.objective.iter().find_map(|t| match t {
+            Term::Mean { output, .. } if is_weld(output.output) => {
+                Some((output.output, output.component))
+            }
+            _ => None,
+        });
+        let (o, c) = named.or_else(|| (0..outs.len()).find(|&k| is_weld(k)).map(|k| (k, 0)))?;
+        let comp = outs[o].components.get(c)?;
+        Some((outs[o].name.clone(), comp.0.clone()))
     }
 }
 

@@ -6,18 +6,21 @@
 //!
 //! Also the helpers the test files share (one concept per module): [`mod@reference`] files of
 //! OpenSim's output, numbers out of their [`json`], [`worst`] errors, allocation counting
-//! ([`alloc`]) and seeded generators ([`rng`]). This crate depends on none of the crates it
+//! ([`alloc`]), seeded generators ([`rng`]) and a tiny task written on the fly
+//! ([`mod@pressed_block`]). This crate depends on none of the crates it
 //! tests, so domain parsing of reference records stays with each crate's tests.
 #![warn(missing_docs)]
 
 pub mod alloc;
 pub mod json;
+pub mod pressed_block;
 pub mod reference;
 pub mod rng;
 pub mod worst;
 
 pub use alloc::{allocations_during, total_allocations, CountingAllocator};
 pub use json::{arr3, num, num_at, nums};
+pub use pressed_block::{write_pressed_block_task, PressedBlock};
 pub use reference::{reference_dir, reference_json};
 pub use rng::{Lcg64, XorShift64, XorShift64Star};
 pub use worst::{nan_aware_diff, Worst};
