@@ -16,8 +16,7 @@
 //!   surface sharing its body with another geometry of the same force is refused at apply.
 
 use handsim::task::{
-    term_values, time_mean, OutputSeries, RunOptions, TaskOptions, TaskRunner,
-    FAILED_RUN_OBJECTIVE,
+    term_values, time_mean, OutputSeries, RunOptions, TaskOptions, TaskRunner, FAILED_RUN_OBJECTIVE,
 };
 use handsim_tasks::{OutputRef, Term};
 use handsim_testdata::{write_pressed_block_task, PressedBlock};
@@ -46,7 +45,9 @@ fn pressed_block_weld_and_contact_equal_the_weight() {
         .forces
         .iter()
         .any(|f| f.name == "pad_cube"));
-    let res = r.run(&[], &RunOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+    let res = r
+        .run(&[], &RunOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(res.status, "complete");
     let w = PressedBlock::weight();
     let up = res.output("grip").unwrap().column("up").unwrap();
@@ -57,9 +58,18 @@ fn pressed_block_weld_and_contact_equal_the_weight() {
     assert_eq!(contact.column("cube").unwrap(), normal);
     assert!(res.times.len() > 2, "{} rows", res.times.len());
     assert!(rel(up[0], w) < 1e-9, "weld at t=0 {} vs m g {w}", up[0]);
-    assert!(rel(normal[0], w) < 1e-9, "contact at t=0 {} vs m g {w}", normal[0]);
+    assert!(
+        rel(normal[0], w) < 1e-9,
+        "contact at t=0 {} vs m g {w}",
+        normal[0]
+    );
     for i in 0..res.times.len() {
-        assert!(rel(up[i], normal[i]) < 1e-9, "row {i}: weld {} contact {}", up[i], normal[i]);
+        assert!(
+            rel(up[i], normal[i]) < 1e-9,
+            "row {i}: weld {} contact {}",
+            up[i],
+            normal[i]
+        );
         assert!(rel(up[i], w) < 1e-4, "row {i}: weld {} vs m g {w}", up[i]);
         assert!(side[i].abs() < 1e-9, "row {i}: side {}", side[i]);
     }
@@ -72,7 +82,11 @@ fn pressed_block_weld_and_contact_equal_the_weight() {
     let q0 = -PressedBlock::EQUILIBRIUM_DEPTH;
     let change: Vec<f64> = height.iter().map(|q| (q - q0).abs().to_degrees()).collect();
     let expected = -time_mean(&res.times, up) + time_mean(&res.times, &change);
-    assert!((res.objective - expected).abs() < 1e-12 * w, "{} vs {expected}", res.objective);
+    assert!(
+        (res.objective - expected).abs() < 1e-12 * w,
+        "{} vs {expected}",
+        res.objective
+    );
     assert_eq!(res.terms.len(), 2);
     assert_eq!(res.wrist_drift_deg.len(), 1);
     assert_eq!(res.wrist_drift_deg[0].0, "height");
@@ -91,7 +105,10 @@ fn pressed_block_weld_and_contact_equal_the_weight() {
     assert!(grip.labels().iter().any(|l| l == "grip.up"));
     assert!(grip.labels().iter().any(|l| l == "grip_contact.all"));
     let forces = handsim_storage::read_file(out.join("forces.sto")).unwrap();
-    assert!(forces.labels().iter().any(|l| l == "pad_cube.block.force.X"));
+    assert!(forces
+        .labels()
+        .iter()
+        .any(|l| l == "pad_cube.block.force.X"));
 }
 
 #[test]
@@ -140,7 +157,10 @@ fn a_surface_sharing_its_body_in_one_force_is_refused() {
     let e = TaskRunner::open(&task, &TaskOptions::new(d.join("meshes"))).unwrap_err();
     let msg = e.to_string();
     assert!(msg.contains("shares its body with \"cube2\""), "{msg}");
-    assert!(msg.starts_with(&task.display().to_string()), "located: {msg}");
+    assert!(
+        msg.starts_with(&task.display().to_string()),
+        "located: {msg}"
+    );
 }
 
 fn series(name: &str, columns: &[(&str, Vec<f64>)]) -> OutputSeries {
@@ -168,7 +188,10 @@ fn objective_terms_on_known_trajectories() {
         ],
     )];
     let q0 = 0.1;
-    let q: Vec<f64> = [0.0, 1.0, 3.0].iter().map(|d: &f64| q0 + d.to_radians()).collect();
+    let q: Vec<f64> = [0.0, 1.0, 3.0]
+        .iter()
+        .map(|d: &f64| q0 + d.to_radians())
+        .collect();
     let coordinate = |c: usize| (c == 7).then(|| q.clone());
     let r = |component| OutputRef {
         output: 0,

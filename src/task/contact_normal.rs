@@ -120,7 +120,10 @@ impl ContactNormalPlan {
             });
         }
         let (base, x_bg) = geometry_in_body(osim, against);
-        let shape = match (&osim.contact_geometry[against].shape, mesh_of(osim, against)?) {
+        let shape = match (
+            &osim.contact_geometry[against].shape,
+            mesh_of(osim, against)?,
+        ) {
             (_, Some(m)) => AgainstShape::Mesh(triangles(&m, &x_bg)),
             (ContactShape::Sphere { .. }, None) => AgainstShape::Sphere {
                 center: x_bg.translation,
@@ -149,7 +152,11 @@ impl ContactNormalPlan {
 
     /// The normal force of every surface (N) at one row: `forces` the ForceReporter values,
     /// `pose` the ground pose of a Simbody body (`None` = ground).
-    pub(crate) fn normals(&self, forces: &[f64], pose: &dyn Fn(Option<usize>) -> Transform) -> Vec<f64> {
+    pub(crate) fn normals(
+        &self,
+        forces: &[f64],
+        pose: &dyn Fn(Option<usize>) -> Transform,
+    ) -> Vec<f64> {
         let x_ga = pose(self.against_body);
         self.surfaces
             .iter()

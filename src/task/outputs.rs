@@ -114,9 +114,7 @@ pub(crate) fn plan_outputs(sim: &Simulator, applied: &AppliedTask) -> Result<Vec
                         .constraints()
                         .iter()
                         .position(|c| &c.name == name)
-                        .ok_or_else(|| {
-                            sim_unknown(sim, "constraint", name, &o.name)
-                        })?;
+                        .ok_or_else(|| sim_unknown(sim, "constraint", name, &o.name))?;
                     let frame2 = match &osim.constraints[*constraint].kind {
                         ConstraintKind::Weld { frame2, .. } => *frame2,
                         _ => {
@@ -158,7 +156,8 @@ pub(crate) struct RowPoses {
 
 impl RowPoses {
     pub(crate) fn new(sim: &Simulator) -> Result<RowPoses> {
-        let state = State::new(std::sync::Arc::clone(sim.model())).map_err(|e| sim.state_error(e))?;
+        let state =
+            State::new(std::sync::Arc::clone(sim.model())).map_err(|e| sim.state_error(e))?;
         Ok(RowPoses { state })
     }
 
@@ -241,8 +240,15 @@ pub(crate) fn evaluate(
                     expressed_in,
                 } => {
                     let c = &trajectory.reactions(i)?.constraints[*constraint];
-                    let k = c.bodies.iter().position(|b| b == body).unwrap_or(c.bodies.len().saturating_sub(1));
-                    let f = c.body_forces.get(k).map_or([0.0; 3], |l| [l[3], l[4], l[5]]);
+                    let k = c
+                        .bodies
+                        .iter()
+                        .position(|b| b == body)
+                        .unwrap_or(c.bodies.len().saturating_sub(1));
+                    let f = c
+                        .body_forces
+                        .get(k)
+                        .map_or([0.0; 3], |l| [l[3], l[4], l[5]]);
                     let ancestor = match c.ancestor {
                         BodyRef::Ground => None,
                         BodyRef::Body(b) => Some(b),
@@ -255,7 +261,9 @@ pub(crate) fn evaluate(
                     out.columns[0].1.push(total);
                     let ng = c.groups.len();
                     for (k, (_, members)) in c.groups.iter().enumerate() {
-                        out.columns[1 + k].1.push(members.iter().map(|&m| normals[m]).sum());
+                        out.columns[1 + k]
+                            .1
+                            .push(members.iter().map(|&m| normals[m]).sum());
                     }
                     for (k, n) in normals.iter().enumerate() {
                         out.columns[1 + ng + k].1.push(*n);

@@ -69,10 +69,7 @@ impl TaskResult {
     /// Mean grip force (N) by the two definitions: the weld component
     /// ([`TaskResult::grip_weld`]), and the first `contact_normal` output's total.
     pub fn grip_force_mean(&self) -> (Option<f64>, Option<f64>) {
-        let weld = self
-            .grip_weld
-            .as_ref()
-            .and_then(|(o, c)| self.mean(o, c));
+        let weld = self.grip_weld.as_ref().and_then(|(o, c)| self.mean(o, c));
         let contact = self
             .outputs
             .iter()
@@ -87,7 +84,10 @@ impl TaskResult {
         let Some(o) = self.outputs.iter().find(|o| o.kind == "contact_normal") else {
             return Vec::new();
         };
-        let total = o.columns.first().map_or(f64::NAN, |c| time_mean(&self.times, &c.1));
+        let total = o
+            .columns
+            .first()
+            .map_or(f64::NAN, |c| time_mean(&self.times, &c.1));
         o.groups
             .iter()
             .filter_map(|g| o.column(g).map(|c| (g.clone(), c)))

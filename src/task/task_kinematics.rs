@@ -20,7 +20,11 @@ pub struct SimulatorKinematics {
 
 impl SimulatorKinematics {
     /// The edited model at `posture` (other coordinates at their default values), assembled.
-    fn posed(&self, model: &OsimModel, posture: &handsim_tasks::Posture) -> Result<Posture, String> {
+    fn posed(
+        &self,
+        model: &OsimModel,
+        posture: &handsim_tasks::Posture,
+    ) -> Result<Posture, String> {
         let sim = Simulator::from_osim(model.clone(), model.name.clone(), &self.options)
             .map_err(|e| e.to_string())?;
         let mut p = sim.posture().map_err(|e| e.to_string())?;

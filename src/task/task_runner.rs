@@ -200,7 +200,10 @@ impl TaskRunner {
             .final_time(options.final_time.unwrap_or(s.final_time))
             .record_forces(true)
             .record_reactions(true);
-        for (f, v) in a.controls.muscle_controls(&a.parameters.controls, free_values) {
+        for (f, v) in a
+            .controls
+            .muscle_controls(&a.parameters.controls, free_values)
+        {
             run = run.excitation(&osim.forces[f].name, v);
         }
         if a.controls.default_activation_from_controls {

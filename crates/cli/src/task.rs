@@ -49,7 +49,11 @@ pub struct RunArgs {
     /// The task file.
     pub task: PathBuf,
     /// Free control values: a JSON object, control name → value.
-    #[arg(long, conflicts_with = "controls_at", required_unless_present = "controls_at")]
+    #[arg(
+        long,
+        conflicts_with = "controls_at",
+        required_unless_present = "controls_at"
+    )]
     pub controls: Option<PathBuf>,
     /// Every free control at this value.
     #[arg(long)]
@@ -149,7 +153,10 @@ fn read_controls(file: &Path) -> Result<BTreeMap<String, f64>, String> {
 }
 
 fn run_task(a: &RunArgs) -> Result<(), String> {
-    let meshes = a.mesh_folder.clone().unwrap_or_else(|| a.out.join("meshes"));
+    let meshes = a
+        .mesh_folder
+        .clone()
+        .unwrap_or_else(|| a.out.join("meshes"));
     // Read the controls first: a bad file is reported before the model is built.
     let by_name = a.controls.as_deref().map(read_controls).transpose()?;
     let runner = open(&a.task, meshes)?;

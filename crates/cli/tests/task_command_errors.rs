@@ -35,7 +35,15 @@ fn task_run_writes_the_report_of_the_pressed_block() {
     let d = dir("run");
     let task = write_pressed_block_task(&d, 0.005, "", false);
     let out = d.join("out");
-    let (ok, stdout, stderr) = handsim(&["task", "run", s(&task), "--controls-at", "0", "--out", s(&out)]);
+    let (ok, stdout, stderr) = handsim(&[
+        "task",
+        "run",
+        s(&task),
+        "--controls-at",
+        "0",
+        "--out",
+        s(&out),
+    ]);
     assert!(ok, "{stdout}\n{stderr}");
     for f in ["states.sto", "forces.sto", "grip.sto", "report.json"] {
         assert!(out.join(f).is_file(), "{f}");
@@ -49,7 +57,18 @@ fn task_run_writes_the_report_of_the_pressed_block() {
         let g = report["grip_force_mean_N"][def].as_f64().unwrap();
         assert!((g - w).abs() < 1e-4 * w, "{def}: {g} vs {w}");
     }
-    for key in ["digit_share_percent", "wrist_drift_deg", "objective", "controls", "simulated_time_s", "wall_time_s", "steps", "task", "task_file", "model"] {
+    for key in [
+        "digit_share_percent",
+        "wrist_drift_deg",
+        "objective",
+        "controls",
+        "simulated_time_s",
+        "wall_time_s",
+        "steps",
+        "task",
+        "task_file",
+        "model",
+    ] {
         assert!(!report[key].is_null(), "report.json lacks {key}");
     }
     let (ok, stdout, _) = handsim(&["task", "show", s(&task)]);
@@ -64,17 +83,44 @@ fn bad_controls_json_is_a_clear_error() {
     let bad = d.join("bad.json");
     std::fs::write(&bad, "{ \"FDP\": 1.0, ").unwrap();
     let out = d.join("out");
-    let (ok, _, stderr) = handsim(&["task", "run", s(&task), "--controls", s(&bad), "--out", s(&out)]);
+    let (ok, _, stderr) = handsim(&[
+        "task",
+        "run",
+        s(&task),
+        "--controls",
+        s(&bad),
+        "--out",
+        s(&out),
+    ]);
     assert!(!ok);
     assert!(stderr.contains("bad.json: not valid JSON"), "{stderr}");
     std::fs::write(&bad, "[1, 2]").unwrap();
-    let (ok, _, stderr) = handsim(&["task", "run", s(&task), "--controls", s(&bad), "--out", s(&out)]);
+    let (ok, _, stderr) = handsim(&[
+        "task",
+        "run",
+        s(&task),
+        "--controls",
+        s(&bad),
+        "--out",
+        s(&out),
+    ]);
     assert!(!ok);
     assert!(stderr.contains("must be a JSON object"), "{stderr}");
     std::fs::write(&bad, "{ \"FDP\": \"high\" }").unwrap();
-    let (ok, _, stderr) = handsim(&["task", "run", s(&task), "--controls", s(&bad), "--out", s(&out)]);
+    let (ok, _, stderr) = handsim(&[
+        "task",
+        "run",
+        s(&task),
+        "--controls",
+        s(&bad),
+        "--out",
+        s(&out),
+    ]);
     assert!(!ok);
-    assert!(stderr.contains("\"FDP\"") && stderr.contains("is not a number"), "{stderr}");
+    assert!(
+        stderr.contains("\"FDP\"") && stderr.contains("is not a number"),
+        "{stderr}"
+    );
 }
 
 #[test]
@@ -88,17 +134,53 @@ fn unknown_and_missing_controls_list_the_free_controls() {
     let file = d.join("c.json");
     std::fs::write(&file, "{ \"FDP\": 1.0, \"FDQ\": 0.5 }").unwrap();
     let out = d.join("out");
-    let (ok, _, stderr) = handsim(&["task", "run", s(&task), "--controls", s(&file), "--out", s(&out)]);
+    let (ok, _, stderr) = handsim(&[
+        "task",
+        "run",
+        s(&task),
+        "--controls",
+        s(&file),
+        "--out",
+        s(&out),
+    ]);
     assert!(!ok);
-    assert!(stderr.contains("control \"FDQ\" is not a control of the task"), "{stderr}");
-    assert!(stderr.contains("the free controls are: ECRL, ECRB, ECU"), "{stderr}");
+    assert!(
+        stderr.contains("control \"FDQ\" is not a control of the task"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("the free controls are: ECRL, ECRB, ECU"),
+        "{stderr}"
+    );
     std::fs::write(&file, "{ \"FDP\": 1.0, \"LUMI\": 0.5 }").unwrap();
-    let (ok, _, stderr) = handsim(&["task", "run", s(&task), "--controls", s(&file), "--out", s(&out)]);
+    let (ok, _, stderr) = handsim(&[
+        "task",
+        "run",
+        s(&task),
+        "--controls",
+        s(&file),
+        "--out",
+        s(&out),
+    ]);
     assert!(!ok);
     assert!(stderr.contains("\"LUMI\" is fixed by the task"), "{stderr}");
     std::fs::write(&file, "{ \"FDP\": 1.0 }").unwrap();
-    let (ok, _, stderr) = handsim(&["task", "run", s(&task), "--controls", s(&file), "--out", s(&out)]);
+    let (ok, _, stderr) = handsim(&[
+        "task",
+        "run",
+        s(&task),
+        "--controls",
+        s(&file),
+        "--out",
+        s(&out),
+    ]);
     assert!(!ok);
-    assert!(stderr.contains("no value for the free control(s) ECRL, ECRB"), "{stderr}");
-    assert!(!out.join("report.json").exists(), "no run on a control error");
+    assert!(
+        stderr.contains("no value for the free control(s) ECRL, ECRB"),
+        "{stderr}"
+    );
+    assert!(
+        !out.join("report.json").exists(),
+        "no run on a control error"
+    );
 }

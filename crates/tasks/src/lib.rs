@@ -40,8 +40,8 @@ pub use kinematics::{Posture, TaskKinematics};
 pub use load::{load_task, parse_task_file, resolve_model_path, Sourced, Task};
 pub use quantity::{Dimension, Number, Quantity};
 pub use sections::{
-    ContactSource, FreeParameters, Optimizer, OptimizerPlan, Output, OutputKind, OutputRef, Simulation, Term,
-    INTEGRATORS,
+    ContactSource, FreeParameters, Optimizer, OptimizerPlan, Output, OutputKind, OutputRef,
+    Simulation, Term, INTEGRATORS,
 };
 pub use source_file::SourceFile;
 pub use suggest::suggest;

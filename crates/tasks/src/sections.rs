@@ -335,7 +335,10 @@ pub(crate) fn outputs(task: &Task, model: &Model) -> Result<Vec<Output>, TaskErr
                 for &k in &forces {
                     shares_no_body(task, f, model, n, g, k)?;
                 }
-                geometry.push(ContactSource { geometry: g, forces });
+                geometry.push(ContactSource {
+                    geometry: g,
+                    forces,
+                });
             }
             let mut groups = Vec::new();
             for (g, members) in &c.groups {
@@ -494,7 +497,8 @@ fn shares_no_body(
     k: usize,
 ) -> Result<(), TaskError> {
     let body = |i: usize| model.base_frame(model.contact_geometry[i].frame);
-    let (ForceKind::ElasticFoundation(c) | ForceKind::HuntCrossley(c)) = &model.forces[k].kind else {
+    let (ForceKind::ElasticFoundation(c) | ForceKind::HuntCrossley(c)) = &model.forces[k].kind
+    else {
         return Ok(());
     };
     let other = c

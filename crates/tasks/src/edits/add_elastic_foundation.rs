@@ -121,7 +121,12 @@ pub(crate) fn add(
         .as_ref()
         .map_or(0.01, |v| v.get_ref().0);
     let Some(partner) = &spec.pairs_with else {
-        push_force(ed, spec.name.get_ref().clone(), transition_velocity, parameters);
+        push_force(
+            ed,
+            spec.name.get_ref().clone(),
+            transition_velocity,
+            parameters,
+        );
         changes.insert(
             0,
             format!("added ElasticFoundationForce {}", spec.name.get_ref()),
