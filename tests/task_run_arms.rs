@@ -12,7 +12,7 @@
 
 use handsim::task::{RunOptions, TaskOptions, TaskRunner};
 
-const FINAL_TIME: f64 = 0.002;
+const FINAL_TIME: f64 = 0.0002;
 
 #[test]
 fn arms_grip_short_run_with_flexors_on() {

@@ -11,7 +11,8 @@
 //! | outputs per row (weld reaction, constraint force) | `outputs` |
 //! | contact normal force per surface and group | `contact_normal` |
 //! | objective terms, time means, wrist drift | `objective` |
-//! | the result and `report.json`, files written | `report` |
+//! | the result and `report.json` | `report` |
+//! | the files of a run (`.sto`, `report.json`) | `task_files` |
 //! | `grip.sto` | `grip_table` |
 
 mod contact_normal;
@@ -19,6 +20,7 @@ mod grip_table;
 mod objective;
 mod outputs;
 mod report;
+mod task_files;
 mod task_kinematics;
 mod task_runner;
 mod vector;

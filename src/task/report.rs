@@ -1,16 +1,14 @@
 //! [`TaskResult`]: one run of a task — status, objective and its terms, outputs at every row,
-//! wrist drift, the controls used, the trajectory — and `report.json` (schema
-//! `handsim.task/1`) with the files `handsim task run` writes, each atomically.
+//! wrist drift, the controls used, the trajectory — and its `report.json` (schema
+//! `handsim.task/1`).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use handsim_storage::{write_atomic, write_sto};
 use serde_json::json;
 
-use super::grip_table::grip_table;
 use super::objective::time_mean;
 use super::outputs::OutputSeries;
-use crate::facade::{Error, Result, Trajectory};
+use crate::facade::Trajectory;
 
 /// The schema tag of `report.json`.
 pub const REPORT_SCHEMA: &str = "handsim.task/1";
@@ -146,22 +144,6 @@ impl TaskResult {
             "rows": self.times.len(),
         })
     }
-
-    /// Writes `states.sto`, `forces.sto` (with the contact force records), `grip.sto` and
-    /// `report.json` into `dir` (created if missing), each atomically.
-    pub fn write_outputs(&self, dir: impl AsRef<Path>) -> Result<()> {
-        let dir = dir.as_ref();
-        std::fs::create_dir_all(dir).map_err(|e| write_err(dir, e))?;
-        self.trajectory.write_states(dir.join("states.sto"))?;
-        self.trajectory.write_forces(dir.join("forces.sto"))?;
-        let grip = dir.join("grip.sto");
-        write_sto(&grip_table(self)?, &grip).map_err(|e| write_err(&grip, e))?;
-        let report = dir.join("report.json");
-        let text = serde_json::to_string_pretty(&self.report_json())
-            .map_err(|e| write_err(&report, e))?
-            + "\n";
-        write_atomic(&report, text.as_bytes()).map_err(|e| write_err(&report, e))
-    }
 }
 
 /// A number, or `null` if it is not finite (JSON has no NaN).
@@ -170,12 +152,5 @@ fn finite(v: f64) -> serde_json::Value {
         json!(v)
     } else {
         serde_json::Value::Null
-    }
-}
-
-fn write_err(path: &Path, e: impl std::fmt::Display) -> Error {
-    Error::Write {
-        path: path.to_path_buf(),
-        message: e.to_string(),
     }
 }

@@ -148,3 +148,58 @@ fn arms_pinch_needs_the_simulator_and_applies_with_it() {
     assert!(a.model.constraints.iter().any(|c| c.name == "pinch_hold"));
     assert_eq!(a.objective.len(), 4);
 }
+
+#[test]
+fn arms_grip_contact_is_one_force_per_skin_pair() {
+    let Some(a) = apply("arms-grip.toml") else {
+        return;
+    };
+    let m = &a.model;
+    let dyn_surface = m
+        .contact_geometry
+        .iter()
+        .position(|g| g.name == "dynamometer_surface")
+        .unwrap();
+    let pairs: Vec<&handsim_osim::Force> = m
+        .forces
+        .iter()
+        .filter(|f| f.name.starts_with("grip_contact_skin_"))
+        .collect();
+    assert_eq!(pairs.len(), 12);
+    assert!(m.force_index("grip_contact").is_none());
+    for f in &pairs {
+        let handsim_osim::ForceKind::ElasticFoundation(c) = &f.kind else {
+            panic!("{} is not an ElasticFoundationForce", f.name)
+        };
+        let geometry: Vec<usize> = c
+            .parameters
+            .iter()
+            .flat_map(|p| p.geometry.clone())
+            .collect();
+        assert_eq!(geometry.len(), 2, "{}", f.name);
+        assert!(geometry.contains(&dyn_surface), "{}", f.name);
+        let skin = &m.contact_geometry[geometry[1]].name;
+        assert_eq!(f.name, format!("grip_contact_{skin}"));
+    }
+    let contact = a.outputs.iter().find(|o| o.name == "grip_contact").unwrap();
+    let handsim_tasks::OutputKind::ContactNormal {
+        against,
+        geometry,
+        groups,
+    } = &contact.kind
+    else {
+        panic!("grip_contact is not a contact_normal output")
+    };
+    assert_eq!(*against, dyn_surface);
+    assert_eq!(geometry.len(), 8);
+    for s in geometry {
+        assert_eq!(s.forces.len(), 1);
+        let name = &m.forces[s.forces[0]].name;
+        assert_eq!(
+            *name,
+            format!("grip_contact_{}", m.contact_geometry[s.geometry].name)
+        );
+    }
+    let names: Vec<&str> = groups.iter().map(|g| g.0.as_str()).collect();
+    assert_eq!(names, ["index", "little", "middle", "ring"]);
+}
