@@ -19,6 +19,8 @@
 //! * `handsim bench forward --setup S.json [--final-time T] [--compare-opensim]` — a forward
 //!   run timed side by side with OpenSim (see [`bench_forward`]).
 //!
+//! * `handsim task show TASK` / `handsim task run TASK (--controls F.json | --controls-at V)
+//!   --out DIR` — a task file applied, and run end to end (see [`task`]).
 //! * `handsim task export TASK (--controls FILE.json | --controls-at VALUE) --out DIR` — a task
 //!   as an experiment OpenSim runs by itself (see [`task_export`]).
 //!
@@ -34,6 +36,7 @@ mod inspect;
 mod inverse_dynamics;
 mod opensim_script;
 mod static_opt;
+mod task;
 mod task_export;
 
 use std::path::PathBuf;
@@ -90,16 +93,9 @@ enum Command {
     /// Benchmarks against OpenSim.
     #[command(subcommand)]
     Bench(BenchCommand),
-    /// Functional tasks (task files, `handsim-task-1`).
+    /// Task files (handsim-task-1): show the applied task, run it, export it for OpenSim.
     #[command(subcommand)]
-    Task(TaskCommand),
-}
-
-#[derive(Subcommand, Debug)]
-enum TaskCommand {
-    /// The task as an OpenSim experiment: edited .osim with its contact meshes and the controls
-    /// as a PrescribedController, a ForwardTool setup, controls.json, README.txt.
-    Export(task_export::ExportArgs),
+    Task(task::TaskCommand),
 }
 
 #[derive(Subcommand, Debug)]
@@ -126,7 +122,7 @@ fn main() -> ExitCode {
         Command::Check { dir, json } => check::run(&dir, json),
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
         Command::Bench(BenchCommand::Forward(args)) => bench_forward::run_forward(&args),
-        Command::Task(TaskCommand::Export(args)) => task_export::run(&args),
+        Command::Task(command) => task::run(&command),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

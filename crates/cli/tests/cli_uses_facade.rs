@@ -1,4 +1,4 @@
-//! The CLI's `forward`, `analyze`, `inverse-dynamics` and `static-opt` commands go through the facade (`handsim::Simulator`,
+//! The CLI's `forward`, `analyze`, `inverse-dynamics`, `static-opt` and `task` commands go through the facade (`handsim::Simulator`,
 //! `ForwardRun`, `Trajectory`), not the internals it covers: their sources name none of the
 //! simulator's internal entry points. (`bench paths` keeps `State` for its timed loop;
 //! `inspect` describes models that may not build; `bench forward` times the integrator.)
@@ -27,6 +27,7 @@ fn forward_and_analyze_use_only_the_facade() {
         "analyze.rs",
         "inverse_dynamics.rs",
         "static_opt.rs",
+        "task.rs",
     ] {
         let text = std::fs::read_to_string(src.join(file)).unwrap();
         for (n, line) in text.lines().enumerate() {
