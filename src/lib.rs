@@ -32,6 +32,7 @@
 //! | [`forces`] | the ForceSet: muscles, passive and coordinate forces, actuators, ligaments |
 //! | [`dynamics`] | forward dynamics: runs, controls, setups, reaction loads, reports |
 //! | [`analyses`] | AnalyzeTool: MuscleAnalysis, BodyKinematics, motions |
+//! | [`grasp`] | penetration of contact surfaces at a posture; the initial grasp solver |
 //! | [`simbody`] | the safe face of the Simbody shim (no FFI types escape it) |
 #![warn(missing_docs)]
 
@@ -39,6 +40,7 @@ pub mod analyses;
 pub mod dynamics;
 pub mod facade;
 pub mod forces;
+pub mod grasp;
 pub mod model;
 pub mod simbody;
 

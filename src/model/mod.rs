@@ -37,7 +37,7 @@
 
 mod build;
 mod contact_forces;
-mod frames;
+pub(crate) mod frames;
 mod function_adapter;
 mod moment_arm;
 mod multibody_graph;

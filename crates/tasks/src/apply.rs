@@ -9,6 +9,7 @@ use serde::Serialize;
 use crate::controls::{Control, ControlTable, ControlValue};
 use crate::edits::{apply_edit, EditReport, Editor};
 use crate::error::{ErrorKind, TaskError};
+use crate::grasp_plan::{grasp_plan, GraspPlan};
 use crate::kinematics::TaskKinematics;
 use crate::load::Task;
 use crate::sections::{self, FreeParameters, OptimizerPlan, Output, Simulation, Term};
@@ -34,6 +35,10 @@ pub struct AppliedTask {
     pub controls: ControlTable,
     /// The initial posture, `(coordinate index, name, SI value)`.
     pub initial_posture: Vec<(usize, String, f64)>,
+    /// `[initial_posture] grasp`, typed: solved by the simulator (`handsim::grasp::solve_grasp`),
+    /// which then writes the closed fingers into `model` and `initial_posture`. Until then the
+    /// fingers are where `[initial_posture]` put them.
+    pub grasp: Option<GraspPlan>,
     /// Simulation settings.
     pub simulation: Simulation,
     /// Outputs.
@@ -166,6 +171,7 @@ pub fn apply_task(task: &Task, options: &ApplyOptions<'_>) -> Result<AppliedTask
             }
         }
     }
+    let grasp = grasp_plan(task, &model)?;
     let objective = sections::objective(task, &model, &outputs)?;
     let optimizer = sections::optimizer(task)?;
     Ok(AppliedTask {
@@ -174,6 +180,7 @@ pub fn apply_task(task: &Task, options: &ApplyOptions<'_>) -> Result<AppliedTask
             .iter()
             .map(|&(c, v)| (c, model.coordinates[c].name.clone(), v))
             .collect(),
+        grasp,
         model,
         controls,
         simulation,

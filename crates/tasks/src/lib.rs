@@ -24,6 +24,7 @@ mod apply;
 mod controls;
 mod edits;
 mod error;
+mod grasp_plan;
 mod kinematics;
 mod load;
 mod quantity;
@@ -36,6 +37,9 @@ pub use apply::{apply_task, AppliedTask, ApplyOptions};
 pub use controls::{Control, ControlTable, ControlValue};
 pub use edits::EditReport;
 pub use error::{ErrorKind, Location, TaskError};
+pub use grasp_plan::{
+    GraspFinger, GraspJoint, GraspPlan, DEFAULT_GRASP_TOLERANCE, DEFAULT_TARGET_PENETRATION,
+};
 pub use kinematics::{Posture, TaskKinematics};
 pub use load::{load_task, parse_task_file, resolve_model_path, Sourced, Task};
 pub use quantity::{Dimension, Number, Quantity};

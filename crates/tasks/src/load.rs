@@ -10,7 +10,7 @@ use toml::Spanned;
 use crate::error::{ErrorKind, Location, TaskError};
 use crate::quantity::Quantity;
 use crate::schema::{
-    Edit, MaterialSpec, Name, ObjectiveSpec, OptimizerSpec, OutputSpec, ParametersSpec,
+    Edit, GraspSpec, MaterialSpec, Name, ObjectiveSpec, OptimizerSpec, OutputSpec, ParametersSpec,
     SimulationSpec, TaskFile, SCHEMA,
 };
 use crate::source_file::SourceFile;
@@ -46,6 +46,8 @@ pub struct Task {
     pub edits: Vec<Sourced<Spanned<Edit>>>,
     /// Initial posture, merged key by key (a later file overrides a coordinate).
     pub initial_posture: Vec<Sourced<(Name, Spanned<Quantity>)>>,
+    /// `[initial_posture]`'s `grasp` (the last file that has one).
+    pub grasp: Option<Sourced<Spanned<GraspSpec>>>,
     /// `[simulation]` (the last file's).
     pub simulation: Option<Sourced<SimulationSpec>>,
     /// `[[outputs]]` (the last file that has any).
@@ -124,7 +126,8 @@ fn toml_error(source: &SourceFile, e: &toml::de::Error, kind: ErrorKind) -> Task
 ///
 /// Merge rules (base first, then each extending file): `name`, `description`, `model`,
 /// `[simulation]`, `[parameters]`, `[objective]`, `[optimizer]` and `[[outputs]]` are replaced
-/// when the later file has them; `[materials]` and `[initial_posture]` are merged key by key;
+/// when the later file has them; `[materials]` and `[initial_posture]` are merged key by key
+/// (its `grasp` table replaced as a whole);
 /// `[[edits]]` are appended.
 pub fn load_task(path: &Path) -> Result<Task, TaskError> {
     // Collect the chain: the loaded file last.
@@ -166,6 +169,7 @@ fn merge(chain: Vec<(SourceFile, TaskFile)>, path: &Path) -> Result<Task, TaskEr
     let mut materials = BTreeMap::new();
     let mut edits = Vec::new();
     let mut posture: Vec<Sourced<(Name, Spanned<Quantity>)>> = Vec::new();
+    let mut grasp = None;
     let mut simulation = None;
     let mut outputs = Vec::new();
     let mut parameters = None;
@@ -192,7 +196,11 @@ fn merge(chain: Vec<(SourceFile, TaskFile)>, path: &Path) -> Result<Task, TaskEr
                 .into_iter()
                 .map(|e| Sourced { file: i, value: e }),
         );
-        for (k, v) in f.initial_posture.unwrap_or_default() {
+        let initial = f.initial_posture.unwrap_or_default();
+        if let Some(g) = initial.grasp {
+            grasp = Some(Sourced { file: i, value: g });
+        }
+        for (k, v) in initial.coordinates {
             posture.retain(|p| p.value.0.get_ref() != k.get_ref());
             posture.push(Sourced {
                 file: i,
@@ -258,6 +266,7 @@ fn merge(chain: Vec<(SourceFile, TaskFile)>, path: &Path) -> Result<Task, TaskEr
         materials,
         edits,
         initial_posture: posture,
+        grasp,
         simulation,
         outputs,
         parameters,

@@ -37,8 +37,9 @@ pub struct TaskFile {
     pub materials: Option<BTreeMap<String, Spanned<MaterialSpec>>>,
     /// Model edits, applied in file order (a file that `extends` appends its own).
     pub edits: Option<Vec<Spanned<Edit>>>,
-    /// Coordinate values at t = 0 (merged key by key over the extended file's).
-    pub initial_posture: Option<BTreeMap<Name, Spanned<Quantity>>>,
+    /// Coordinate values at t = 0 (merged key by key over the extended file's), and the
+    /// optional `grasp` key (the fingers closed onto a surface by the simulator).
+    pub initial_posture: Option<PostureSpec>,
     /// Forward-simulation settings.
     pub simulation: Option<SimulationSpec>,
     /// Measured quantities (grip force...).
@@ -49,6 +50,78 @@ pub struct TaskFile {
     pub objective: Option<ObjectiveSpec>,
     /// Optimiser settings.
     pub optimizer: Option<OptimizerSpec>,
+}
+
+/// `[initial_posture]`: `coordinate = value` entries plus an optional `grasp = { ... }` (so no
+/// coordinate may be named `grasp`).
+#[derive(Clone, Debug, Default)]
+pub struct PostureSpec {
+    /// Coordinate values (degrees for angles, metres for translations).
+    pub coordinates: BTreeMap<Name, Spanned<Quantity>>,
+    /// The grasp the simulator closes the fingers to (applied after the coordinates).
+    pub grasp: Option<Spanned<GraspSpec>>,
+}
+
+impl<'de> Deserialize<'de> for PostureSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct PostureVisitor;
+        impl<'de> serde::de::Visitor<'de> for PostureVisitor {
+            type Value = PostureSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a table of coordinate values and an optional `grasp` table")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<PostureSpec, A::Error> {
+                // Read key by key (not through an untagged enum) so every value keeps its span.
+                let mut out = PostureSpec::default();
+                while let Some(key) = map.next_key::<Name>()? {
+                    if key.get_ref() == "grasp" {
+                        if out.grasp.is_some() {
+                            return Err(serde::de::Error::duplicate_field("grasp"));
+                        }
+                        out.grasp = Some(map.next_value()?);
+                    } else {
+                        let value = map.next_value()?;
+                        out.coordinates.insert(key, value);
+                    }
+                }
+                Ok(out)
+            }
+        }
+        d.deserialize_map(PostureVisitor)
+    }
+}
+
+/// `grasp = { against, fingers, target_penetration, tolerance, max_penetration }` in
+/// `[initial_posture]`: close each finger's joints, proximal first, until its segments press
+/// `target_penetration` into the `against` surface (the rule is in `docs/design-notes.md`,
+/// "Initial grasp posture"; the root crate's `handsim::grasp::solve_grasp` applies it).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraspSpec {
+    /// The contact geometry the fingers close onto (e.g. the dynamometer surface).
+    pub against: Name,
+    /// The fingers, each a chain of coordinates from proximal to distal.
+    pub fingers: Vec<Spanned<GraspFingerSpec>>,
+    /// Penetration each closing joint stops at, m (default 0.5 mm).
+    pub target_penetration: Option<Spanned<Quantity>>,
+    /// How close to the target the search stops, m (default 0.05 mm).
+    pub tolerance: Option<Spanned<Quantity>>,
+    /// Deepest penetration accepted at the start, m (default 2 × target).
+    pub max_penetration: Option<Spanned<Quantity>>,
+}
+
+/// One finger of a `grasp`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GraspFingerSpec {
+    /// The finger's name in reports (`index`, ...).
+    pub name: Name,
+    /// Its closing coordinates, proximal to distal (e.g. MCP, PIP, DIP flexion); each moves the
+    /// body whose contact geometry is that segment's skin.
+    pub coordinates: Vec<Name>,
 }
 
 /// Linear elastic constants of a contact material.
