@@ -163,3 +163,93 @@ fn editing_the_posture_line_changes_the_model() {
         t => panic!("{t:?}"),
     }
 }
+
+/// A task on our own hand model (no shared models needed) whose `grasp` is `grasp`.
+fn hand_grasp_task(grasp: &str) -> String {
+    const HAND_MUSCLES: &str = "\"FDSI\", \"FDSM\", \"FDSR\", \"FDSL\", \"FDPI\", \"FDPM\", \"FDPR\", \"FDPL\", \"EDCI\", \"EDCM\", \"EDCR\", \"EDCL\", \"EIP\", \"EDM\", \"FCR\", \"FCU\", \"ECRL\", \"ECRB\", \"ECU\", \"LUMI\", \"LUMM\", \"LUMR\", \"LUML\", \"DI1\", \"DI2\", \"DI3\", \"DI4\", \"PI1\", \"PI2\", \"PI3\", \"ADM\"";
+    let model = handsim_testdata::repo_root().join("models/hand/hand.osim");
+    format!(
+        "schema = \"handsim-task-1\"\nmodel = {:?}\n[[edits]]\nadd_body = {{ name = \"d\" }}\n[[edits]]\nadd_weld = {{ name = \"w\", parent = \"metacarpal3\", child = \"d\" }}\n[[edits]]\nadd_contact_geometry = {{ name = \"handle\", body = \"d\", location = [0.04, -0.07, 0], shape.sphere = {{ radius = \"2 cm\" }} }}\n[[edits]]\nadd_skin = {{ segments = [{{ body = \"proximal_phalanx2\", radius = \"9 mm\" }}] }}\n[[edits]]\nfix_controls = {{ value = 0.0, controls = [{HAND_MUSCLES}] }}\n[initial_posture]\nwrist_flexion = 10\n{grasp}\n",
+        model.display().to_string()
+    )
+}
+
+#[test]
+fn grasp_names_are_checked_and_located() {
+    let cases = [
+        (
+            "grasp = { against = \"handel\", fingers = [{ name = \"index\", coordinates = [\"mcp2_flexion\"] }] }",
+            ErrorKind::UnknownName,
+            "initial_posture.grasp.against: grasp: model",
+            "did you mean \"handle\"?",
+        ),
+        (
+            "grasp = { against = \"handle\", fingers = [{ name = \"index\", coordinates = [\"mcp2_flexon\"] }] }",
+            ErrorKind::UnknownName,
+            "initial_posture.grasp.fingers[0].coordinates[0]: grasp: model",
+            "did you mean \"mcp2_flexion\"?",
+        ),
+        (
+            "grasp = { against = \"handle\", fingers = [{ name = \"index\", coordinates = [\"mcp2_flexion\", \"pip2_flexion\"] }] }",
+            ErrorKind::InvalidValue,
+            "initial_posture.grasp.fingers[0].coordinates[1]: grasp: coordinate \"pip2_flexion\" moves body \"middle_phalanx2\"",
+            "which has no contact geometry",
+        ),
+        (
+            "grasp = { against = \"handle\", target_penetration = \"0.5 deg\", fingers = [{ name = \"index\", coordinates = [\"mcp2_flexion\"] }] }",
+            ErrorKind::Unit,
+            "initial_posture.grasp.target_penetration",
+            "expected a length",
+        ),
+    ];
+    for (i, (grasp, kind, at, message)) in cases.into_iter().enumerate() {
+        let (e, p) = apply_err(&format!("grasp_{i}.toml"), &hand_grasp_task(grasp));
+        let text = e.to_string();
+        assert_eq!(e.kind, kind, "{text}");
+        assert!(text.starts_with(&format!("{}:", p.display())), "{text}");
+        assert!(text.contains(at), "{text}");
+        assert!(text.contains(message), "{text}");
+    }
+    // A misspelt key of `grasp` is a schema error when the file is read.
+    let p = write(
+        "grasp_key.toml",
+        &hand_grasp_task("grasp = { against = \"handle\", finger = [] }"),
+    );
+    let e = load_task(&p).expect_err("unknown key");
+    assert_eq!(e.kind, ErrorKind::Schema, "{e}");
+    assert!(
+        e.to_string()
+            .contains("initial_posture.grasp.finger: unknown field `finger`"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_good_grasp_is_typed_with_its_defaults() {
+    let p = write(
+        "grasp_ok.toml",
+        &hand_grasp_task(
+            "grasp = { against = \"handle\", fingers = [{ name = \"index\", coordinates = [\"mcp2_flexion\"] }] }",
+        ),
+    );
+    let task = load_task(&p).unwrap_or_else(|e| panic!("{e}"));
+    let a = apply_task(
+        &task,
+        &ApplyOptions {
+            mesh_folder: p.with_extension("meshes"),
+            kinematics: None,
+        },
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let g = a.grasp.expect("plan");
+    assert_eq!(
+        g.target_penetration,
+        handsim_tasks::DEFAULT_TARGET_PENETRATION
+    );
+    assert_eq!(g.tolerance, handsim_tasks::DEFAULT_GRASP_TOLERANCE);
+    assert_eq!(g.max_penetration, 2.0 * g.target_penetration);
+    assert_eq!(g.fingers[0].joints[0].body, "proximal_phalanx2");
+    // The coordinates of [initial_posture] are still applied next to `grasp`.
+    let wf = a.model.coordinate_index("wrist_flexion").unwrap();
+    assert!((a.model.coordinates[wf].default_value - 10f64.to_radians()).abs() < 1e-15);
+}

@@ -148,3 +148,58 @@ fn arms_pinch_needs_the_simulator_and_applies_with_it() {
     assert!(a.model.constraints.iter().any(|c| c.name == "pinch_hold"));
     assert_eq!(a.objective.len(), 4);
 }
+
+#[test]
+fn hand_grip_applies_on_our_hand_with_its_grasp() {
+    // Our own model (models/hand/hand.osim): no shared models needed.
+    let task = load_task(&tasks_dir().join("hand-grip.toml")).unwrap_or_else(|e| panic!("{e}"));
+    let out = std::env::temp_dir().join(format!("handsim-hand-grip-{}", std::process::id()));
+    let a = apply_task(
+        &task,
+        &ApplyOptions {
+            mesh_folder: out,
+            kinematics: None,
+        },
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let m = &a.model;
+    assert_eq!(m.muscles().count(), 31);
+    assert_eq!(a.parameters.controls.len(), 10);
+    assert_eq!(a.controls.free_count(), 10);
+    assert_eq!(a.controls.fixed_muscle_count(), 12);
+    let skins: Vec<&str> = m
+        .contact_geometry
+        .iter()
+        .filter(|g| g.name.starts_with("skin_"))
+        .map(|g| g.name.as_str())
+        .collect();
+    assert_eq!(skins.len(), 12);
+    // One elastic foundation per skin-dynamometer pair.
+    let pairs = m
+        .forces
+        .iter()
+        .filter(|f| matches!(f.kind, handsim_osim::ForceKind::ElasticFoundation(_)))
+        .count();
+    assert_eq!(pairs, 12);
+    let weld = m.joint_index("dynamometer_weld").expect("weld");
+    assert_eq!(
+        m.base_frame(m.joints[weld].parent),
+        handsim_osim::FrameRef::Body(m.body_index("metacarpal3").unwrap())
+    );
+    let g = a.grasp.as_ref().expect("grasp plan");
+    assert_eq!(g.against_name, "dynamometer_surface");
+    assert_eq!(g.target_penetration, 0.0005);
+    assert_eq!(g.fingers.len(), 4);
+    for f in &g.fingers {
+        assert_eq!(f.joints.len(), 3, "{}", f.name);
+        for j in &f.joints {
+            assert_eq!(j.geometry.len(), 1, "{}", j.coordinate_name);
+            assert_eq!(
+                m.contact_geometry[j.geometry[0]].name,
+                format!("skin_{}", j.body)
+            );
+        }
+    }
+    let wf = m.coordinates[m.coordinate_index("wrist_flexion").unwrap()].default_value;
+    assert!((wf - (-35f64).to_radians()).abs() < 1e-15);
+}
