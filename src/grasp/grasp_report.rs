@@ -124,8 +124,12 @@ impl GraspReport {
             ErrorKind::Geometry,
             &first.location,
             format!(
-                "grasp: at the start {} penetrate {:?} deeper than max_penetration {:.2} mm even with the finger opened to its range end: {}",
-                if deep.len() == 1 { "one segment" } else { "segments" },
+                "grasp: at the start {} {:?} deeper than max_penetration {:.2} mm even with the finger opened to its range end: {}",
+                if deep.len() == 1 {
+                    "one segment penetrates"
+                } else {
+                    "segments penetrate"
+                },
                 self.against,
                 self.max_penetration * 1e3,
                 list.join(", ")
