@@ -14,6 +14,8 @@
 //!   evaluation speed, and the ratio to OpenSim (see [`mod@bench`]).
 //! * `handsim bench forward --setup S.json [--final-time T] [--compare-opensim]` — a forward
 //!   run timed side by side with OpenSim (see [`bench_forward`]).
+//! * `handsim task grasp TASK [--json]` — a task's initial grasp posture: the fingers closed onto
+//!   its dynamometer, per-segment penetration (see [`task_grasp`]).
 //!
 //! Errors are printed as `error: <located message>` on stderr with exit code 2.
 #![warn(missing_docs)]
@@ -25,6 +27,7 @@ mod check;
 mod forward;
 mod inspect;
 mod opensim_script;
+mod task_grasp;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -74,6 +77,16 @@ enum Command {
     /// Benchmarks against OpenSim.
     #[command(subcommand)]
     Bench(BenchCommand),
+    /// Task files (`handsim-task-1`).
+    #[command(subcommand)]
+    Task(TaskCommand),
+}
+
+#[derive(Subcommand, Debug)]
+enum TaskCommand {
+    /// The initial grasp posture of a task: each finger closed onto the surface of its
+    /// `[initial_posture] grasp`, with every segment's penetration.
+    Grasp(task_grasp::Args),
 }
 
 #[derive(Subcommand, Debug)]
@@ -98,6 +111,7 @@ fn main() -> ExitCode {
         Command::Check { dir, json } => check::run(&dir, json),
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
         Command::Bench(BenchCommand::Forward(args)) => bench_forward::run_forward(&args),
+        Command::Task(TaskCommand::Grasp(args)) => task_grasp::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
