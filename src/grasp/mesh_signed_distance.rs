@@ -27,9 +27,9 @@ impl Aabb {
         hi: [f64::NEG_INFINITY; 3],
     };
     fn grow(&mut self, p: [f64; 3]) {
-        for k in 0..3 {
-            self.lo[k] = self.lo[k].min(p[k]);
-            self.hi[k] = self.hi[k].max(p[k]);
+        for (k, &x) in p.iter().enumerate() {
+            self.lo[k] = self.lo[k].min(x);
+            self.hi[k] = self.hi[k].max(x);
         }
     }
     /// Squared distance from `p` to the box (0 inside).
