@@ -33,6 +33,7 @@
 //! | [`dynamics`] | forward dynamics: runs, controls, setups, reaction loads, reports |
 //! | [`analyses`] | AnalyzeTool: MuscleAnalysis, BodyKinematics, motions |
 //! | [`task`] | task files run end to end: [`task::TaskRunner`], outputs, objective, `report.json` |
+//! | [`grasp`] | penetration of contact surfaces at a posture; the initial grasp solver |
 //! | [`simbody`] | the safe face of the Simbody shim (no FFI types escape it) |
 #![warn(missing_docs)]
 
@@ -40,6 +41,7 @@ pub mod analyses;
 pub mod dynamics;
 pub mod facade;
 pub mod forces;
+pub mod grasp;
 pub mod model;
 pub mod simbody;
 pub mod task;

@@ -16,6 +16,7 @@ use super::outputs::{evaluate, plan_outputs, OutputPlan};
 use super::report::TaskResult;
 use super::task_kinematics::SimulatorKinematics;
 use crate::facade::{Error, InitialActivation, OpenOptions, Result, Simulator};
+use crate::grasp::{solve_grasp, GraspReport};
 
 /// How [`TaskRunner::open`] applies and builds a task.
 #[derive(Clone, Debug, Default)]
@@ -64,6 +65,7 @@ pub struct TaskRunner {
     model_path: PathBuf,
     sim: Simulator,
     plans: Vec<OutputPlan>,
+    grasp: Option<GraspReport>,
 }
 
 impl TaskRunner {
@@ -82,6 +84,13 @@ impl TaskRunner {
                 kinematics: Some(&kinematics),
             },
         )?;
+        let mut applied = applied;
+        // A task with `[initial_posture] grasp` closes its fingers before the simulator is
+        // built: the solved posture becomes the model's default values (the initial state).
+        let grasp = solve_grasp(&mut applied)?;
+        if let Some(report) = &grasp {
+            report.check()?;
+        }
         let label = format!("{} (task {})", task.model_path.display(), applied.name);
         let sim = Simulator::from_osim(applied.model.clone(), label, &options.open)?;
         let plans = plan_outputs(&sim, &applied)?;
@@ -91,7 +100,14 @@ impl TaskRunner {
             applied,
             sim,
             plans,
+            grasp,
         })
+    }
+
+    /// The initial grasp posture solved at [`TaskRunner::open`] (per joint: value, why it
+    /// stopped, the segment's penetration), for a task with `[initial_posture] grasp`.
+    pub fn grasp(&self) -> Option<&GraspReport> {
+        self.grasp.as_ref()
     }
 
     /// The applied task (edited model, controls, outputs, objective, edit report).

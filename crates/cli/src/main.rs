@@ -18,6 +18,8 @@
 //!   evaluation speed, and the ratio to OpenSim (see [`mod@bench`]).
 //! * `handsim bench forward --setup S.json [--final-time T] [--compare-opensim]` — a forward
 //!   run timed side by side with OpenSim (see [`bench_forward`]).
+//! * `handsim task grasp TASK [--json]` — a task's initial grasp posture: the fingers closed onto
+//!   its dynamometer, per-segment penetration (see [`task_grasp`]).
 //!
 //! * `handsim task show TASK` / `handsim task run TASK (--controls F.json | --controls-at V)
 //!   --out DIR` — a task file applied, and run end to end (see [`task`]).
@@ -38,6 +40,7 @@ mod opensim_script;
 mod static_opt;
 mod task;
 mod task_export;
+mod task_grasp;
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -31,6 +31,9 @@ pub enum TaskCommand {
     /// The task as an OpenSim experiment: edited .osim with its contact meshes and the controls
     /// as a PrescribedController, a ForwardTool setup, controls.json, README.txt.
     Export(crate::task_export::ExportArgs),
+    /// The initial grasp posture of a task: each finger closed onto the surface of its
+    /// `[initial_posture] grasp`, with every segment's penetration.
+    Grasp(crate::task_grasp::Args),
 }
 
 /// Arguments of `handsim task show`.
@@ -81,6 +84,7 @@ pub fn run(command: &TaskCommand) -> Result<(), String> {
         TaskCommand::Show(a) => show(a),
         TaskCommand::Run(a) => run_task(a),
         TaskCommand::Export(a) => crate::task_export::run(a),
+        TaskCommand::Grasp(a) => crate::task_grasp::run(a),
     }
 }
 
@@ -178,6 +182,13 @@ fn run_task(a: &RunArgs) -> Result<(), String> {
     };
     let result = runner.run(&values, &options).map_err(|e| e.to_string())?;
     result.write_outputs(&a.out).map_err(|e| e.to_string())?;
+    if let Some(grasp) = runner.grasp() {
+        // The initial grasp posture the run started from, per segment.
+        let text = serde_json::to_string_pretty(grasp).map_err(|e| e.to_string())?;
+        handsim_storage::write_atomic(a.out.join("grasp.json"), text.as_bytes())
+            .map_err(|e| format!("{}: {e}", a.out.join("grasp.json").display()))?;
+        print!("{}", grasp.table());
+    }
     let (weld, contact) = result.grip_force_mean();
     let show = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.2} N"));
     println!(

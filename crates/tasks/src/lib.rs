@@ -25,6 +25,7 @@ mod controls;
 mod edits;
 mod error;
 mod export;
+mod grasp_plan;
 mod kinematics;
 mod load;
 mod quantity;
@@ -40,6 +41,9 @@ pub use error::{ErrorKind, Location, TaskError};
 pub use export::{
     export_stem, export_task, ControlValues, TaskExport, CONTROLLER_NAME, MAX_STEP, MIN_STEP,
     RESULTS_DIRECTORY, STEP_LIMIT,
+};
+pub use grasp_plan::{
+    GraspFinger, GraspJoint, GraspPlan, DEFAULT_GRASP_TOLERANCE, DEFAULT_TARGET_PENETRATION,
 };
 pub use kinematics::{Posture, TaskKinematics};
 pub use load::{load_task, parse_task_file, resolve_model_path, Sourced, Task};
