@@ -14,6 +14,9 @@
 //! | first-order activation dynamics | [`activation`] |
 //! | parameters, fix-ups, per-evaluation quantities | [`millard2012`] |
 //! | static fibre equilibrium (`computeInitialFiberEquilibrium`) | [`equilibrium`] |
+//! | Thelen2003Muscle: parameters and evaluation, curves, force–velocity, equilibrium | [`thelen2003`], [`thelen2003_curves`], [`thelen2003_force_velocity`], [`thelen2003_equilibrium`] |
+//! | Schutte1993Muscle_Deprecated: parameters and evaluation, default curves, fibre velocity | [`schutte1993`], [`schutte1993_curves`], [`schutte1993_force_velocity`] |
+//! | the deprecated muscles' pennation and initial fibre length (`computeIsometricForce`) | [`deprecated_pennation`], [`deprecated_isometric_force`] |
 //!
 //! Construction validates every parameter as OpenSim does and returns a [`MuscleError`]
 //! instead of throwing; evaluation never panics and allocates nothing.
@@ -39,10 +42,15 @@
 
 pub mod activation;
 pub mod curves;
+pub mod deprecated_isometric_force;
+pub mod deprecated_pennation;
 pub mod equilibrium;
 mod error;
 pub mod millard2012;
 pub mod pennation;
+pub mod schutte1993;
+pub mod schutte1993_curves;
+pub mod schutte1993_force_velocity;
 pub mod thelen2003;
 pub mod thelen2003_curves;
 pub mod thelen2003_equilibrium;
@@ -56,6 +64,7 @@ pub use millard2012::{
     MuscleEvaluation, MuscleInput, VelocityInfo,
 };
 pub use pennation::FixedWidthPennation;
+pub use schutte1993::{Schutte1993Muscle, Schutte1993Parameters};
 pub use thelen2003::{Thelen2003Muscle, Thelen2003Parameters};
 
 /// SimTK's `SignificantReal` = ε^(7/8) ≈ 2.0e-14 (defined in handsim-functions; re-exported
