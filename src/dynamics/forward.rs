@@ -12,7 +12,7 @@ use std::time::{Duration, Instant};
 
 use super::controls::ControlSource;
 use super::model_forces::{ForceWorkspace, ModelForces};
-use crate::forces::{ForceSet, MuscleModel};
+use crate::forces::ForceSet;
 use crate::simbody::{
     ForceInput, ForceOutput, Integrator, IntegratorSettings, SimbodyError, Stage,
     State as SimState, StepStatus, System, TerminationReason,
@@ -231,16 +231,15 @@ impl Forward {
                     let l = posture.path_length(m.path);
                     // Thelen's equilibrium uses the path's lengthening speed (Millard's is
                     // static and ignores it).
-                    let v = match &m.model {
-                        MuscleModel::Thelen2003(_) => {
-                            posture.lengthening_speed(m.path).map_err(|e| {
-                                fail(
-                                    format!("lengthening speed of muscle '{}': {e}", m.name),
-                                    None,
-                                )
-                            })?
-                        }
-                        MuscleModel::Millard2012(_) => 0.0,
+                    let v = if m.model.equilibrium_uses_speed() {
+                        posture.lengthening_speed(m.path).map_err(|e| {
+                            fail(
+                                format!("lengthening speed of muscle '{}': {e}", m.name),
+                                None,
+                            )
+                        })?
+                    } else {
+                        0.0
                     };
                     m.model
                         .equilibrium(a, l, v)

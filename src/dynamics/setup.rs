@@ -465,10 +465,13 @@ impl ForwardSetup {
         for f in &mut osim.forces {
             let name = f.name.clone();
             match &mut f.kind {
-                ForceKind::Millard2012(_) | ForceKind::Thelen2003(_) => {
+                ForceKind::Millard2012(_)
+                | ForceKind::Thelen2003(_)
+                | ForceKind::Schutte1993(_) => {
                     let default_activation = match &mut f.kind {
                         ForceKind::Millard2012(m) => &mut m.default_activation,
                         ForceKind::Thelen2003(m) => &mut m.default_activation,
+                        ForceKind::Schutte1993(m) => &mut m.default_activation,
                         _ => unreachable!("matched above"),
                     };
                     if let Some(a) = self.activation_overrides.get(&name) {

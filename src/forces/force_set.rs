@@ -1,7 +1,7 @@
 //! [`ForceSet`]: every force of a typed model that forward dynamics applies, in ForceSet order,
 //! with the control vector layout and the auxiliary (Z) state layout.
 
-use handsim_muscle::{Millard2012Muscle, Thelen2003Muscle};
+use handsim_muscle::{Millard2012Muscle, Schutte1993Muscle, Thelen2003Muscle};
 use handsim_osim::{ForceKind, Model as OsimModel};
 
 use super::bushing::FunctionBasedBushing;
@@ -9,7 +9,7 @@ use super::coordinate_actuator::CoordinateActuator;
 use super::coordinate_limit::CoordinateLimit;
 use super::expression_coordinate_force::ExpressionCoordinateForce;
 use super::ligament::Ligament;
-use super::muscle::{millard_parameters, thelen_parameters, MuscleForce};
+use super::muscle::{millard_parameters, schutte_parameters, thelen_parameters, MuscleForce};
 use super::muscle_model::MuscleModel;
 use super::path_actuator::PathActuatorForce;
 use crate::model::ContactForceInfo;
@@ -30,7 +30,7 @@ pub enum ForceSetError {
     /// Forces of types forward dynamics does not apply yet; every one is listed.
     #[error(
         "forward dynamics does not support these forces yet: {}; supported: \
-         Millard2012EquilibriumMuscle, Thelen2003Muscle, PathActuator{}",
+         Millard2012EquilibriumMuscle, Thelen2003Muscle, Schutte1993Muscle_Deprecated, PathActuator{}",
         list.join(", "),
         extra_supported()
     )]
@@ -161,7 +161,9 @@ impl ForceSet {
             };
             let control = set.actuators.len();
             match &f.kind {
-                ForceKind::Millard2012(_) | ForceKind::Thelen2003(_) => {
+                ForceKind::Millard2012(_)
+                | ForceKind::Thelen2003(_)
+                | ForceKind::Schutte1993(_) => {
                     let model_m = match &f.kind {
                         ForceKind::Millard2012(m) => MuscleModel::Millard2012(Box::new(
                             Millard2012Muscle::new(millard_parameters(m))
@@ -169,6 +171,10 @@ impl ForceSet {
                         )),
                         ForceKind::Thelen2003(m) => MuscleModel::Thelen2003(Box::new(
                             Thelen2003Muscle::new(thelen_parameters(m))
+                                .map_err(|e| invalid(e.to_string()))?,
+                        )),
+                        ForceKind::Schutte1993(m) => MuscleModel::Schutte1993(Box::new(
+                            Schutte1993Muscle::new(schutte_parameters(m))
                                 .map_err(|e| invalid(e.to_string()))?,
                         )),
                         _ => unreachable!("matched above"),

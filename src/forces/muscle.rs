@@ -5,8 +5,11 @@ use handsim_muscle::curves::{
     ActiveForceLengthParameters, FiberForceLengthParameters, ForceVelocityParameters,
     TendonForceLengthParameters,
 };
-use handsim_muscle::{Millard2012Parameters, Thelen2003Parameters};
-use handsim_osim::{Millard2012Muscle as OsimMillard, Thelen2003Muscle as OsimThelen};
+use handsim_muscle::{Millard2012Parameters, Schutte1993Parameters, Thelen2003Parameters};
+use handsim_osim::{
+    Millard2012Muscle as OsimMillard, Schutte1993Muscle as OsimSchutte,
+    Thelen2003Muscle as OsimThelen,
+};
 
 use super::muscle_model::MuscleModel;
 
@@ -86,6 +89,25 @@ pub fn thelen_parameters(m: &OsimThelen) -> Thelen2003Parameters {
     })
 }
 
+/// The muscle-model parameters of a typed `Schutte1993Muscle_Deprecated`, as written in the file
+/// (absent curves stay `None`: the muscle model knows OpenSim's defaults and the exponential
+/// passive curve, behaviour 59). Not a property: the initial fibre-length state, 0 as in OpenSim.
+pub fn schutte_parameters(m: &OsimSchutte) -> Schutte1993Parameters {
+    same_named_fields!(Schutte1993Parameters {
+        m.muscle => [
+            max_isometric_force, optimal_fiber_length, tendon_slack_length,
+            pennation_angle_at_optimal, max_contraction_velocity, ignore_tendon_compliance,
+            ignore_activation_dynamics,
+        ],
+        m => [time_scale, activation1, activation2, damping, default_activation],
+    } with {
+        tendon_force_length_curve: m.tendon_force_length_curve.clone(),
+        active_force_length_curve: m.active_force_length_curve.clone(),
+        passive_force_length_curve: m.passive_force_length_curve.clone(),
+        default_fiber_length: 0.0,
+    })
+}
+
 /// One muscle of the force set: its model, path, control slot and auxiliary-state slots.
 #[derive(Debug)]
 pub struct MuscleForce {
@@ -135,6 +157,15 @@ mod tests {
         assert_eq!(
             thelen_parameters(&OsimThelen::default()),
             Thelen2003Parameters::default()
+        );
+    }
+
+    /// The same for Schutte1993Muscle_Deprecated (curves: both `None`, i.e. OpenSim's defaults).
+    #[test]
+    fn reader_and_muscle_model_hold_the_same_schutte_defaults() {
+        assert_eq!(
+            schutte_parameters(&OsimSchutte::default()),
+            Schutte1993Parameters::default()
         );
     }
 

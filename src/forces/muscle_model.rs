@@ -1,5 +1,6 @@
 //! [`MuscleModel`]: the muscle models forward dynamics evaluates (Millard2012EquilibriumMuscle,
-//! Thelen2003Muscle) behind one interface, and their initial fibre length.
+//! Thelen2003Muscle, Schutte1993Muscle_Deprecated) behind one interface, and their initial fibre
+//! length.
 //!
 //! Both models share the evaluation types of [`handsim_muscle`] ([`MuscleInput`] →
 //! [`MuscleEvaluation`]); they differ in their states at `initSystem` and in their equilibrium:
@@ -7,11 +8,14 @@
 //!   fibre length; its equilibrium is static (path speed ignored).
 //! * Thelen: the state starts at `default_fiber_length` itself (OpenSim applies no clamp there);
 //!   its equilibrium shares the path's lengthening speed between fibre and tendon.
+//! * Schutte (an `ActivationFiberLengthMuscle_Deprecated`): both states start at 0 (the class has
+//!   no default properties) and are used unclamped; its "equilibrium" is SIMM's
+//!   `computeIsometricForce` (static, never fails).
 
 use handsim_muscle::{
     compute_initial_fiber_equilibrium, thelen2003_equilibrium, Equilibrium, EquilibriumError,
-    Millard2012Muscle, Millard2012Variant, MuscleError, MuscleEvaluation, MuscleInput,
-    Thelen2003Muscle,
+    EquilibriumState, Millard2012Muscle, Millard2012Variant, MuscleError, MuscleEvaluation,
+    MuscleInput, Schutte1993Muscle, Thelen2003Muscle,
 };
 
 /// The properties every muscle model has that the simulator reads (a copy, in SI).
@@ -34,6 +38,8 @@ pub enum MuscleModel {
     Millard2012(Box<Millard2012Muscle>),
     /// `Thelen2003Muscle`.
     Thelen2003(Box<Thelen2003Muscle>),
+    /// `Schutte1993Muscle_Deprecated`.
+    Schutte1993(Box<Schutte1993Muscle>),
 }
 
 impl MuscleModel {
@@ -42,6 +48,7 @@ impl MuscleModel {
         match self {
             MuscleModel::Millard2012(_) => "Millard2012EquilibriumMuscle",
             MuscleModel::Thelen2003(_) => "Thelen2003Muscle",
+            MuscleModel::Schutte1993(_) => "Schutte1993Muscle_Deprecated",
         }
     }
 
@@ -66,6 +73,15 @@ impl MuscleModel {
                     ignore_tendon_compliance: p.ignore_tendon_compliance,
                 }
             }
+            MuscleModel::Schutte1993(m) => {
+                let p = m.parameters();
+                MuscleDefaults {
+                    default_activation: p.default_activation,
+                    default_fiber_length: p.default_fiber_length,
+                    ignore_activation_dynamics: p.ignore_activation_dynamics,
+                    ignore_tendon_compliance: p.ignore_tendon_compliance,
+                }
+            }
         }
     }
 
@@ -73,8 +89,8 @@ impl MuscleModel {
     pub fn is_rigid(&self) -> bool {
         match self {
             MuscleModel::Millard2012(m) => m.variant() == Millard2012Variant::RigidTendon,
-            // Thelen2003Muscle refuses a rigid tendon (`Thelen2003Muscle::new`).
-            MuscleModel::Thelen2003(_) => false,
+            // Thelen and Schutte refuse a rigid tendon (`new`).
+            MuscleModel::Thelen2003(_) | MuscleModel::Schutte1993(_) => false,
         }
     }
 
@@ -82,7 +98,7 @@ impl MuscleModel {
     pub fn as_millard(&self) -> Option<&Millard2012Muscle> {
         match self {
             MuscleModel::Millard2012(m) => Some(m),
-            MuscleModel::Thelen2003(_) => None,
+            _ => None,
         }
     }
 
@@ -90,23 +106,38 @@ impl MuscleModel {
     pub fn as_thelen(&self) -> Option<&Thelen2003Muscle> {
         match self {
             MuscleModel::Thelen2003(m) => Some(m),
-            MuscleModel::Millard2012(_) => None,
+            _ => None,
         }
     }
 
-    /// Activation used in force computations: `clamp(a, a_min, 1)`.
+    /// The Schutte model, if it is one.
+    pub fn as_schutte(&self) -> Option<&Schutte1993Muscle> {
+        match self {
+            MuscleModel::Schutte1993(m) => Some(m),
+            _ => None,
+        }
+    }
+
+    /// Whether the fibre equilibrium uses the path's lengthening speed (Thelen's only).
+    pub fn equilibrium_uses_speed(&self) -> bool {
+        matches!(self, MuscleModel::Thelen2003(_))
+    }
+
+    /// Activation used in force computations: `clamp(a, a_min, 1)` (Schutte: as given).
     pub fn clamp_activation(&self, activation: f64) -> f64 {
         match self {
             MuscleModel::Millard2012(m) => m.clamp_activation(activation),
             MuscleModel::Thelen2003(m) => m.clamp_activation(activation),
+            MuscleModel::Schutte1993(_) => activation,
         }
     }
 
-    /// Minimum fibre length (m).
+    /// Minimum fibre length (m; Schutte has none: 0).
     pub fn min_fiber_length(&self) -> f64 {
         match self {
             MuscleModel::Millard2012(m) => m.min_fiber_length(),
             MuscleModel::Thelen2003(m) => m.min_fiber_length(),
+            MuscleModel::Schutte1993(_) => 0.0,
         }
     }
 
@@ -115,23 +146,26 @@ impl MuscleModel {
         match self {
             MuscleModel::Millard2012(m) => m.evaluate(input),
             MuscleModel::Thelen2003(m) => m.evaluate(input),
+            MuscleModel::Schutte1993(m) => m.evaluate(input),
         }
     }
 
     /// The fibre-length state `initSystem` gives, before any equilibrium (m): Millard's
-    /// `default_fiber_length` clamped to the minimum, Thelen's unclamped.
+    /// `default_fiber_length` clamped to the minimum, Thelen's unclamped, Schutte's 0.
     pub fn initial_fiber_length(&self) -> f64 {
         match self {
             MuscleModel::Millard2012(m) => {
                 m.clamp_fiber_length(m.parameters().default_fiber_length)
             }
             MuscleModel::Thelen2003(m) => m.initial_fiber_length(),
+            MuscleModel::Schutte1993(m) => m.parameters().default_fiber_length,
         }
     }
 
     /// The model's own initial fibre equilibrium at `activation`, path length `path_length`
-    /// (m) and lengthening speed `lengthening_speed` (m/s; Millard's is static and ignores
-    /// it).
+    /// (m) and lengthening speed `lengthening_speed` (m/s; Millard's and Schutte's are static and
+    /// ignore it). Schutte's `computeIsometricForce` never fails: its last iterate is reported
+    /// as [`Equilibrium::Converged`] whatever its force error (OpenSim accepts it silently).
     pub fn equilibrium(
         &self,
         activation: f64,
@@ -149,6 +183,15 @@ impl MuscleModel {
                     path_length,
                     lengthening_speed,
                 )
+            }
+            MuscleModel::Schutte1993(m) => {
+                let r = m.isometric_force(activation, path_length);
+                Ok(Equilibrium::Converged(EquilibriumState {
+                    fiber_length: r.fiber_length,
+                    tendon_force: r.tendon_force,
+                    residual: r.error_force,
+                    iterations: r.iterations,
+                }))
             }
         }
     }

@@ -109,9 +109,21 @@ fn class_defaults_match_opensim() {
     // the class's constructed curves are our default tables, point for point
     use handsim_muscle::schutte1993_curves as c;
     for (key, x, y) in [
-        ("tendon_force_length_curve", &c::TENDON_X[..], &c::TENDON_Y[..]),
-        ("active_force_length_curve", &c::ACTIVE_X[..], &c::ACTIVE_Y[..]),
-        ("passive_force_length_curve", &c::PASSIVE_X[..], &c::PASSIVE_Y[..]),
+        (
+            "tendon_force_length_curve",
+            &c::TENDON_X[..],
+            &c::TENDON_Y[..],
+        ),
+        (
+            "active_force_length_curve",
+            &c::ACTIVE_X[..],
+            &c::ACTIVE_Y[..],
+        ),
+        (
+            "passive_force_length_curve",
+            &c::PASSIVE_X[..],
+            &c::PASSIVE_Y[..],
+        ),
     ] {
         assert_eq!(handsim_testdata::nums(&d[key]["x"]), x, "{key} x");
         assert_eq!(handsim_testdata::nums(&d[key]["y"]), y, "{key} y");
@@ -169,7 +181,10 @@ fn states_match_opensim() {
                 "active_force_length_multiplier",
                 e.length.active_force_length_multiplier,
             );
-            c("passive_force_multiplier", e.length.passive_force_multiplier);
+            c(
+                "passive_force_multiplier",
+                e.length.passive_force_multiplier,
+            );
             c("active_fiber_force", e.dynamics.active_fiber_force);
             c("passive_fiber_force", e.dynamics.passive_fiber_force);
             c("tendon_force", e.dynamics.tendon_force);
@@ -197,7 +212,12 @@ fn initial_fiber_length_matches_opensim() {
             let eq = ms[name].isometric_force(a, l);
             iterations = iterations.max(eq.iterations);
             let ctx = || format!("{label} {name} a = {a} L = {l}: {eq:?}");
-            worst.check("fiber_length", eq.fiber_length, num(rec, "fiber_length"), &ctx);
+            worst.check(
+                "fiber_length",
+                eq.fiber_length,
+                num(rec, "fiber_length"),
+                &ctx,
+            );
             // the tendon force OpenSim reports is at the state it set (realized anew)
             let e = ms[name]
                 .evaluate(&MuscleInput {

@@ -4,7 +4,7 @@ use handsim_functions::Function;
 use serde::Serialize;
 
 use crate::frame_ref::{FrameRef, Vec3};
-use crate::muscle::{Millard2012Muscle, Thelen2003Muscle};
+use crate::muscle::{Millard2012Muscle, Schutte1993Muscle, Thelen2003Muscle};
 use crate::path::GeometryPath;
 
 /// A force element, with the properties common to all types.
@@ -25,6 +25,8 @@ pub enum ForceKind {
     Millard2012(Box<Millard2012Muscle>),
     /// `Thelen2003Muscle`.
     Thelen2003(Box<Thelen2003Muscle>),
+    /// `Schutte1993Muscle_Deprecated` (also `Schutte1993Muscle` of files before 4.0).
+    Schutte1993(Box<Schutte1993Muscle>),
     /// `CoordinateLimitForce`.
     CoordinateLimit(CoordinateLimitForce),
     /// `FunctionBasedBushingForce`.
@@ -53,6 +55,7 @@ impl ForceKind {
         match self {
             ForceKind::Millard2012(_) => "Millard2012EquilibriumMuscle",
             ForceKind::Thelen2003(_) => "Thelen2003Muscle",
+            ForceKind::Schutte1993(_) => "Schutte1993Muscle_Deprecated",
             ForceKind::CoordinateLimit(_) => "CoordinateLimitForce",
             ForceKind::FunctionBasedBushing(_) => "FunctionBasedBushingForce",
             ForceKind::ExpressionBasedCoordinate(_) => "ExpressionBasedCoordinateForce",
@@ -78,11 +81,11 @@ impl Force {
         self.kind.type_name()
     }
 
-    /// Whether this is a muscle (Millard2012 or Thelen2003).
+    /// Whether this is a muscle (Millard2012, Thelen2003 or Schutte1993).
     pub fn is_muscle(&self) -> bool {
         matches!(
             self.kind,
-            ForceKind::Millard2012(_) | ForceKind::Thelen2003(_)
+            ForceKind::Millard2012(_) | ForceKind::Thelen2003(_) | ForceKind::Schutte1993(_)
         )
     }
 
@@ -92,6 +95,7 @@ impl Force {
             self.kind,
             ForceKind::Millard2012(_)
                 | ForceKind::Thelen2003(_)
+                | ForceKind::Schutte1993(_)
                 | ForceKind::CoordinateActuator(_)
                 | ForceKind::PointActuator(_)
                 | ForceKind::TorqueActuator(_)
@@ -104,6 +108,7 @@ impl Force {
         match &self.kind {
             ForceKind::Millard2012(m) => Some(&m.muscle),
             ForceKind::Thelen2003(m) => Some(&m.muscle),
+            ForceKind::Schutte1993(m) => Some(&m.muscle),
             _ => None,
         }
     }

@@ -1,4 +1,5 @@
-//! Muscle models: Millard2012EquilibriumMuscle and Thelen2003Muscle, with their curve objects.
+//! Muscle models: Millard2012EquilibriumMuscle, Thelen2003Muscle and Schutte1993Muscle_Deprecated,
+//! with their curve objects.
 //!
 //! Values are kept exactly as written in the file (absent ⇒ OpenSim's constructed default). The
 //! fix-ups OpenSim applies at `finalizeFromProperties` (e.g. the damped Millard variant forcing
@@ -11,6 +12,7 @@
 //! knows nothing of muscle dynamics) holds the same Millard values as its own `Default`; the
 //! simulator's unit test `forces::muscle::tests` fails if the two sets ever differ.
 
+use handsim_functions::Function;
 use serde::Serialize;
 
 use crate::path::GeometryPath;
@@ -282,6 +284,56 @@ impl Default for Thelen2003Muscle {
             af: 0.25,
             flen: 1.4,
             fv_linear_extrap_threshold: 0.95,
+        }
+    }
+}
+
+/// `Schutte1993Muscle_Deprecated` (SIMM's muscle: curves as functions in the file, its own
+/// activation dynamics and damping).
+///
+/// Its generic properties have the `Muscle` class defaults (`min_control` 0 when absent). A curve
+/// property absent from the file is `None`: the muscle model then uses OpenSim's constructed
+/// default — and for `passive_force_length_curve` OpenSim's exponential instead of any curve
+/// (behaviour 59), which is why absence is kept rather than filled in here.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Schutte1993Muscle {
+    /// Path and the generic muscle properties.
+    pub muscle: MuscleCommon,
+    /// `time_scale`, s, default 0.1.
+    pub time_scale: f64,
+    /// `activation1`, default 7.667.
+    pub activation1: f64,
+    /// `activation2`, default 1.459854.
+    pub activation2: f64,
+    /// `damping`, default 0.1.
+    pub damping: f64,
+    /// `tendon_force_length_curve` (normalized force of tendon strain), `None` if absent.
+    pub tendon_force_length_curve: Option<Function>,
+    /// `active_force_length_curve` (of normalized fibre length), `None` if absent.
+    pub active_force_length_curve: Option<Function>,
+    /// `passive_force_length_curve` (of normalized fibre length), `None` if absent.
+    pub passive_force_length_curve: Option<Function>,
+    /// Initial activation state. Not a property of this class: OpenSim's `initSystem` starts the
+    /// state at 0; kept here so that setups and tasks can override it (never written).
+    pub default_activation: f64,
+}
+
+impl Default for Schutte1993Muscle {
+    /// OpenSim's defaults, with an empty path.
+    fn default() -> Self {
+        Schutte1993Muscle {
+            muscle: MuscleCommon {
+                min_control: 0.0,
+                ..MuscleCommon::default()
+            },
+            time_scale: 0.1,
+            activation1: 7.667,
+            activation2: 1.459854,
+            damping: 0.1,
+            tendon_force_length_curve: None,
+            active_force_length_curve: None,
+            passive_force_length_curve: None,
+            default_activation: 0.0,
         }
     }
 }

@@ -3,13 +3,13 @@
 use handsim_functions::Function;
 
 use super::component_path::{join_path, Comp};
-use super::function::function_prop;
+use super::function::{function_prop, named_function_prop};
 use super::reader::{list_names, set_objects, Reader};
 use crate::error::ErrorKind;
 use crate::model::*;
 use crate::node::{Node, Res};
 
-const FORCE_TYPES: &str = "Millard2012EquilibriumMuscle, Thelen2003Muscle, CoordinateLimitForce, \
+const FORCE_TYPES: &str = "Millard2012EquilibriumMuscle, Thelen2003Muscle, Schutte1993Muscle_Deprecated, CoordinateLimitForce, \
 FunctionBasedBushingForce, ExpressionBasedCoordinateForce, CoordinateActuator, PointActuator, TorqueActuator, \
 Ligament, PathActuator, HuntCrossleyForce, ElasticFoundationForce";
 
@@ -20,6 +20,7 @@ const MILLARD_KNOWN: &[&str] = &[
     "FiberForceLengthCurve",
     "TendonForceLengthCurve",
 ];
+const SCHUTTE_KNOWN: &[&str] = &["GeometryPath"];
 const THELEN_KNOWN: &[&str] = &[
     "GeometryPath",
     "FmaxTendonStrain",
@@ -37,6 +38,7 @@ impl<'a> Reader<'a> {
                 f.tag(),
                 "Millard2012EquilibriumMuscle"
                     | "Thelen2003Muscle"
+                    | "Schutte1993Muscle_Deprecated"
                     | "CoordinateLimitForce"
                     | "FunctionBasedBushingForce"
                     | "ExpressionBasedCoordinateForce"
@@ -131,6 +133,28 @@ impl<'a> Reader<'a> {
                 };
                 self.check_children(f, THELEN_KNOWN, "Thelen2003Muscle");
                 ForceKind::Thelen2003(Box::new(m))
+            }
+            "Schutte1993Muscle_Deprecated" => {
+                let d = Schutte1993Muscle::default();
+                let mut muscle = self.read_muscle_common(f, path)?;
+                // Muscle's own default (0), not the minimum activation of the newer muscles
+                muscle.min_control = f.f64_or("min_control", d.muscle.min_control)?;
+                let m = Schutte1993Muscle {
+                    muscle,
+                    time_scale: f.f64_or("time_scale", d.time_scale)?,
+                    activation1: f.f64_or("activation1", d.activation1)?,
+                    activation2: f.f64_or("activation2", d.activation2)?,
+                    damping: f.f64_or("damping", d.damping)?,
+                    tendon_force_length_curve: named_function_prop(f, "tendon_force_length_curve")?,
+                    active_force_length_curve: named_function_prop(f, "active_force_length_curve")?,
+                    passive_force_length_curve: named_function_prop(
+                        f,
+                        "passive_force_length_curve",
+                    )?,
+                    default_activation: d.default_activation,
+                };
+                self.check_children(f, SCHUTTE_KNOWN, "Schutte1993Muscle_Deprecated");
+                ForceKind::Schutte1993(Box::new(m))
             }
             "CoordinateLimitForce" => {
                 let c = CoordinateLimitForce {

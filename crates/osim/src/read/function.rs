@@ -140,6 +140,25 @@ pub(crate) fn read_function(node: &Node) -> Res<Function> {
     }
 }
 
+/// Reads the function property `prop` of an object with several function properties: the
+/// wrapper `<prop><Type>…</Type></prop>` (files before 4.0) or `<Type name="prop">`, never an
+/// unnamed function child (which would be ambiguous). `Ok(None)` when absent or empty.
+pub(crate) fn named_function_prop(owner: &Node, prop: &str) -> Res<Option<Function>> {
+    if owner.child(prop).is_some() {
+        return function_prop(owner, prop);
+    }
+    let named = owner
+        .children()
+        .find(|c| is_function_tag(c.tag()) && c.name() == prop);
+    match named {
+        Some(f) => {
+            f.mark();
+            read_function(&f).map(Some)
+        }
+        None => Ok(None),
+    }
+}
+
 /// Reads the one-object function property `prop` of `owner`, trying OpenSim's three forms in
 /// order: wrapper `<prop><Type>…</Type></prop>`, `<Type name="prop">`, then the first unnamed
 /// function child. `Ok(None)` when the property is absent or its wrapper is empty.

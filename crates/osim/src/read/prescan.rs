@@ -32,6 +32,7 @@ const SETS: &[(&str, &[&str])] = &[
         &[
             "Millard2012EquilibriumMuscle",
             "Thelen2003Muscle",
+            "Schutte1993Muscle_Deprecated",
             "CoordinateLimitForce",
             "FunctionBasedBushingForce",
             "ExpressionBasedCoordinateForce",

@@ -1,12 +1,14 @@
-//! Millard2012EquilibriumMuscle and Thelen2003Muscle properties, curves included.
+//! Millard2012EquilibriumMuscle, Thelen2003Muscle and Schutte1993Muscle_Deprecated properties,
+//! curves included.
 //!
 //! Every property is written explicitly (values as the typed model holds them, which are the
 //! file's values or OpenSim's defaults), so no reader default decides anything. The optional
 //! curve properties are written only when set, keeping OpenSim's "all unset ⇒ derived" rule.
 
 use crate::model::Model;
-use crate::muscle::{Millard2012Muscle, MuscleCommon, Thelen2003Muscle};
+use crate::muscle::{Millard2012Muscle, MuscleCommon, Schutte1993Muscle, Thelen2003Muscle};
 
+use super::function::function_prop;
 use super::paths::write_geometry_path;
 use super::xml_out::XmlOut;
 
@@ -113,4 +115,24 @@ pub(super) fn write_thelen(out: &mut XmlOut, m: &Model, mu: &Thelen2003Muscle) {
     out.num("Af", mu.af);
     out.num("Flen", mu.flen);
     out.num("fv_linear_extrap_threshold", mu.fv_linear_extrap_threshold);
+}
+
+/// The body of a `Schutte1993Muscle_Deprecated` element. Only the curves the file stated are
+/// written: an absent passive curve means OpenSim's exponential (behaviour 59), so writing the
+/// default spline would change the muscle.
+pub(super) fn write_schutte(out: &mut XmlOut, m: &Model, mu: &Schutte1993Muscle) {
+    write_common(out, m, &mu.muscle);
+    out.num("time_scale", mu.time_scale);
+    out.num("activation1", mu.activation1);
+    out.num("activation2", mu.activation2);
+    out.num("damping", mu.damping);
+    for (prop, curve) in [
+        ("tendon_force_length_curve", &mu.tendon_force_length_curve),
+        ("active_force_length_curve", &mu.active_force_length_curve),
+        ("passive_force_length_curve", &mu.passive_force_length_curve),
+    ] {
+        if let Some(f) = curve {
+            function_prop(out, prop, f);
+        }
+    }
 }
