@@ -25,10 +25,9 @@ use support::muscle_forward_check::check_variant;
 #[test]
 fn slider_schutte_equations_and_trajectory_match_opensim() {
     let dir = handsim_testdata::repo_root().join("tests/reference/schutte_forward");
-    let reference: Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join("schutte_slider.json")).unwrap(),
-    )
-    .unwrap();
+    let reference: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("schutte_slider.json")).unwrap())
+            .unwrap();
     let setup = ForwardSetup::from_file(dir.join("schutte_slider.setup.json")).unwrap();
     // the model is our own file next to the setup
     let osim = handsim::osim::read(setup.model_path(&dir), &Default::default())

@@ -48,8 +48,9 @@ impl Model {
     ///   behaviour 22), loop-closing WeldJoint/BallJoint as OpenSim's `<joint>_Loop` Weld/Point
     ///   constraints, coordinate locks (PrescribedMotion q = default_value) and prescribed
     ///   functions of time;
-    /// * a body with zero mass gets zero inertia (this Simbody build refuses a massless body
-    ///   with inertia; it only matters for dynamics of a massless, rotating body);
+    /// * body inertias as OpenSim 4.6's `Body::getInertia` gives them (behaviour 60): zero for a
+    ///   massless body, OpenSim's fallback sphere for one Simbody's check refuses (the reader
+    ///   warns), else as written;
     /// * one [`super::PathInfo`] per force with a GeometryPath (muscles, ligaments).
     ///
     /// Errors name the joint, body, constraint or force at fault: a loop closed by a joint
@@ -241,10 +242,10 @@ impl Model {
                 name: ob.name.clone(),
                 mass: ob.mass,
                 mass_center: ob.mass_center,
-                // Simbody (the Debian build checks this) refuses a massless body with
-                // nonzero inertia (MoBL's thorax); OpenSim's release Simbody keeps it. A body
-                // without mass gets zero inertia here (documented on `Model::build`).
-                inertia: if ob.mass == 0.0 { [0.0; 6] } else { ob.inertia },
+                // OpenSim's Body::getInertia (behaviour 60): a massless body's inertia is
+                // reset to zero (MoBL's thorax), one Simbody refuses becomes OpenSim's
+                // fallback sphere (the reader warns), any other is used as given.
+                inertia: handsim_osim::body_inertia::opensim_inertia(ob.mass, &ob.inertia),
                 parent: graph_ref(m.inboard),
                 x_pf,
                 x_bm,

@@ -203,7 +203,8 @@ pub(crate) fn build_graph(bodies: Vec<GraphBody>, joints: &[GraphJoint]) -> Resu
                     if joints[j].mobilities > 0 {
                         return Err(format!(
                             "body '{}' is massless, has only joint '{}' and that joint has \
-                             mobilities (OpenSim refuses this too)",
+                             mobilities: the mass matrix is singular (OpenSim 4.6 loads such a \
+                             model but its accelerations are NaN); give it mass or weld it",
                             b.name, joints[j].name
                         ));
                     }

@@ -49,6 +49,7 @@
 //!   first appearance in the SpatialTransform (OpenSim's CoordinateSet order).
 #![warn(missing_docs)]
 
+pub mod body_inertia;
 mod constraint;
 mod contact;
 mod controller;

@@ -55,11 +55,36 @@ impl<'a> Reader<'a> {
                     format!("mass must be a finite number ≥ 0 kg, found {mass}"),
                 ));
             }
+            let inertia = b.vec_or("inertia", [0.0; 6])?;
+            // what OpenSim 4.6 does with it (behaviour 60), said out loud
+            let inertia_node = b.child("inertia");
+            let at = inertia_node.as_ref().unwrap_or(b);
+            if crate::body_inertia::massless_with_inertia(mass, &inertia) {
+                self.warn(
+                    at,
+                    format!(
+                        "Body {name:?} is massless but has a nonzero inertia {inertia:?}; \
+                         OpenSim 4.6 resets it to zero, and so does handsim"
+                    ),
+                );
+            } else if let Some(problem) = crate::body_inertia::inertia_problem(&inertia) {
+                let sphere = crate::body_inertia::sphere_inertia(&inertia);
+                self.warn(
+                    at,
+                    format!(
+                        "Body {name:?} has an inertia no rigid body can have: {problem}; the \
+                         OpenSim 4.6 release build simulates it as given, but Simbody (with its \
+                         checks, as handsim's is) refuses it, so handsim uses OpenSim's own \
+                         fallback for that case, a sphere with diagonal {} (|(Ixx, Iyy, Izz)|/√3)",
+                        sphere[0]
+                    ),
+                );
+            }
             let body = Body {
                 name: name.clone(),
                 mass,
                 mass_center: b.vec_or("mass_center", [0.0; 3])?,
-                inertia: b.vec_or("inertia", [0.0; 6])?,
+                inertia,
                 meshes: self.meshes(b),
                 wrap_objects: Vec::new(),
             };
