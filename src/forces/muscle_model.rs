@@ -10,7 +10,7 @@
 //!   its equilibrium shares the path's lengthening speed between fibre and tendon.
 //! * Schutte (an `ActivationFiberLengthMuscle_Deprecated`): both states start at 0 (the class has
 //!   no default properties) and are used unclamped; its "equilibrium" is SIMM's
-//!   `computeIsometricForce` (static, never fails).
+//!   `computeIsometricForce` (static, never fails; behaviour 61).
 
 use handsim_muscle::{
     compute_initial_fiber_equilibrium, thelen2003_equilibrium, Equilibrium, EquilibriumError,
