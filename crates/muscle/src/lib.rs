@@ -1,4 +1,5 @@
-//! OpenSim 4.6's `Millard2012EquilibriumMuscle`, reproduced number for number.
+//! OpenSim 4.6's `Millard2012EquilibriumMuscle`, `Thelen2003Muscle` and `Schutte1993Muscle_Deprecated`,
+//! reproduced number for number.
 //!
 //! The crate knows curves, pennation, equilibrium, fibre velocity and activation — not bodies,
 //! paths, XML or Simbody. It takes numbers (a [`Millard2012Parameters`], the path length and
