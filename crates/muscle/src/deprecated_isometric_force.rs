@@ -55,7 +55,6 @@ pub(crate) struct IsometricConstants {
 
 /// The first guess of the iteration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[allow(dead_code)] // Delp1990 uses PathMinusSlack
 pub(crate) enum FirstGuess {
     /// `l_opt` (Schutte).
     OptimalFiberLength,

@@ -17,6 +17,7 @@
 //! | static fibre equilibrium (`computeInitialFiberEquilibrium`) | [`equilibrium`] |
 //! | Thelen2003Muscle: parameters and evaluation, curves, force–velocity, equilibrium | [`thelen2003`], [`thelen2003_curves`], [`thelen2003_force_velocity`], [`thelen2003_equilibrium`] |
 //! | Schutte1993Muscle_Deprecated: parameters and evaluation, default curves, fibre velocity | [`schutte1993`], [`schutte1993_curves`], [`schutte1993_force_velocity`] |
+//! | Delp1990Muscle_Deprecated (three states: fibre mass): parameters and evaluation, default force–velocity curve | [`delp1990`], [`delp1990_curves`] |
 //! | the deprecated muscles' pennation and initial fibre length (`computeIsometricForce`) | [`deprecated_pennation`], [`deprecated_isometric_force`] |
 //!
 //! Construction validates every parameter as OpenSim does and returns a [`MuscleError`]
@@ -43,6 +44,8 @@
 
 pub mod activation;
 pub mod curves;
+pub mod delp1990;
+pub mod delp1990_curves;
 pub mod deprecated_isometric_force;
 pub mod deprecated_pennation;
 pub mod equilibrium;
@@ -58,6 +61,7 @@ pub mod thelen2003_equilibrium;
 pub mod thelen2003_force_velocity;
 
 pub use activation::FirstOrderActivation;
+pub use delp1990::{Delp1990Evaluation, Delp1990Muscle, Delp1990Parameters};
 pub use equilibrium::{compute_initial_fiber_equilibrium, Equilibrium, EquilibriumState};
 pub use error::{EquilibriumError, MuscleError};
 pub use millard2012::{
