@@ -176,15 +176,19 @@ impl ModelForces<'_> {
             let excitation = ws.controls[m.control];
             let activation = m.activation_state.map_or(excitation, |i| input.z[i]);
             let fiber_length = m.fiber_length_state.map_or(0.0, |i| input.z[i]);
-            let e = m
+            let fiber_velocity = m.fiber_velocity_state.map_or(0.0, |i| input.z[i]);
+            let (e, fiber_acceleration) = m
                 .model
-                .evaluate(&MuscleInput {
-                    path_length: ws.lengths[m.path],
-                    lengthening_speed: ws.speeds[m.path],
-                    activation,
-                    fiber_length,
-                    excitation,
-                })
+                .evaluate_with_fiber_velocity(
+                    &MuscleInput {
+                        path_length: ws.lengths[m.path],
+                        lengthening_speed: ws.speeds[m.path],
+                        activation,
+                        fiber_length,
+                        excitation,
+                    },
+                    fiber_velocity,
+                )
                 .map_err(|e| {
                     SimbodyError::new(format!(
                         "muscle '{}' at t = {t} s (activation {activation}, fibre length \
@@ -197,6 +201,9 @@ impl ModelForces<'_> {
             }
             if let Some(i) = m.fiber_length_state {
                 out.zdot[i] = e.fiber_length_derivative;
+            }
+            if let Some(i) = m.fiber_velocity_state {
+                out.zdot[i] = fiber_acceleration;
             }
             let tension = e.dynamics.tendon_force;
             ws.muscles[k] = Some(e);

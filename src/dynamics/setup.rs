@@ -472,6 +472,7 @@ impl ForwardSetup {
                         ForceKind::Millard2012(m) => &mut m.default_activation,
                         ForceKind::Thelen2003(m) => &mut m.default_activation,
                         ForceKind::Schutte1993(m) => &mut m.default_activation,
+                        ForceKind::Delp1990(m) => &mut m.default_activation,
                         _ => unreachable!("matched above"),
                     };
                     if let Some(a) = self.activation_overrides.get(&name) {

@@ -1,7 +1,7 @@
 //! [`ForceSet`]: every force of a typed model that forward dynamics applies, in ForceSet order,
 //! with the control vector layout and the auxiliary (Z) state layout.
 
-use handsim_muscle::{Millard2012Muscle, Schutte1993Muscle, Thelen2003Muscle};
+use handsim_muscle::{Delp1990Muscle, Millard2012Muscle, Schutte1993Muscle, Thelen2003Muscle};
 use handsim_osim::{ForceKind, Model as OsimModel};
 
 use super::bushing::FunctionBasedBushing;
@@ -9,7 +9,9 @@ use super::coordinate_actuator::CoordinateActuator;
 use super::coordinate_limit::CoordinateLimit;
 use super::expression_coordinate_force::ExpressionCoordinateForce;
 use super::ligament::Ligament;
-use super::muscle::{millard_parameters, schutte_parameters, thelen_parameters, MuscleForce};
+use super::muscle::{
+    delp_parameters, millard_parameters, schutte_parameters, thelen_parameters, MuscleForce,
+};
 use super::muscle_model::MuscleModel;
 use super::path_actuator::PathActuatorForce;
 use crate::model::ContactForceInfo;
@@ -30,7 +32,8 @@ pub enum ForceSetError {
     /// Forces of types forward dynamics does not apply yet; every one is listed.
     #[error(
         "forward dynamics does not support these forces yet: {}; supported: \
-         Millard2012EquilibriumMuscle, Thelen2003Muscle, Schutte1993Muscle_Deprecated, PathActuator{}",
+         Millard2012EquilibriumMuscle, Thelen2003Muscle, Schutte1993Muscle_Deprecated, \
+         Delp1990Muscle_Deprecated, PathActuator{}",
         list.join(", "),
         extra_supported()
     )]
@@ -163,7 +166,8 @@ impl ForceSet {
             match &f.kind {
                 ForceKind::Millard2012(_)
                 | ForceKind::Thelen2003(_)
-                | ForceKind::Schutte1993(_) => {
+                | ForceKind::Schutte1993(_)
+                | ForceKind::Delp1990(_) => {
                     let model_m = match &f.kind {
                         ForceKind::Millard2012(m) => MuscleModel::Millard2012(Box::new(
                             Millard2012Muscle::new(millard_parameters(m))
@@ -175,6 +179,10 @@ impl ForceSet {
                         )),
                         ForceKind::Schutte1993(m) => MuscleModel::Schutte1993(Box::new(
                             Schutte1993Muscle::new(schutte_parameters(m))
+                                .map_err(|e| invalid(e.to_string()))?,
+                        )),
+                        ForceKind::Delp1990(m) => MuscleModel::Delp1990(Box::new(
+                            Delp1990Muscle::new(delp_parameters(m))
                                 .map_err(|e| invalid(e.to_string()))?,
                         )),
                         _ => unreachable!("matched above"),
@@ -190,6 +198,12 @@ impl ForceSet {
                             .push(format!("/forceset/{}/fiber_length", f.name));
                         set.state_names.len() - 1
                     });
+                    // Delp1990's third state, after the two of its base class
+                    let fiber_velocity_state = model_m.has_fiber_velocity_state().then(|| {
+                        set.state_names
+                            .push(format!("/forceset/{}/fiber_velocity", f.name));
+                        set.state_names.len() - 1
+                    });
                     set.order.push(ForceRef::Muscle(set.muscles.len()));
                     set.muscles.push(MuscleForce {
                         name: f.name.clone(),
@@ -200,6 +214,7 @@ impl ForceSet {
                         model: model_m,
                         activation_state,
                         fiber_length_state,
+                        fiber_velocity_state,
                     });
                 }
                 ForceKind::PathActuator(a) => {

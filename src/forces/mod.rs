@@ -26,5 +26,7 @@ pub(crate) mod muscle_model;
 pub(crate) mod path_actuator;
 
 pub use force_set::{ActuatorSlot, Element, ForceRef, ForceSet, ForceSetError, ForceSetOptions};
-pub use muscle::{millard_parameters, schutte_parameters, thelen_parameters, MuscleForce};
+pub use muscle::{
+    delp_parameters, millard_parameters, schutte_parameters, thelen_parameters, MuscleForce,
+};
 pub use muscle_model::{MuscleDefaults, MuscleModel};

@@ -5,9 +5,11 @@ use handsim_muscle::curves::{
     ActiveForceLengthParameters, FiberForceLengthParameters, ForceVelocityParameters,
     TendonForceLengthParameters,
 };
-use handsim_muscle::{Millard2012Parameters, Schutte1993Parameters, Thelen2003Parameters};
+use handsim_muscle::{
+    Delp1990Parameters, Millard2012Parameters, Schutte1993Parameters, Thelen2003Parameters,
+};
 use handsim_osim::{
-    Millard2012Muscle as OsimMillard, Schutte1993Muscle as OsimSchutte,
+    Delp1990Muscle as OsimDelp, Millard2012Muscle as OsimMillard, Schutte1993Muscle as OsimSchutte,
     Thelen2003Muscle as OsimThelen,
 };
 
@@ -108,6 +110,24 @@ pub fn schutte_parameters(m: &OsimSchutte) -> Schutte1993Parameters {
     })
 }
 
+/// The muscle-model parameters of a typed `Delp1990Muscle_Deprecated`, as written in the file
+/// (absent curves stay `None`: the muscle model holds OpenSim's default tables).
+pub fn delp_parameters(m: &OsimDelp) -> Delp1990Parameters {
+    same_named_fields!(Delp1990Parameters {
+        m.muscle => [
+            max_isometric_force, optimal_fiber_length, tendon_slack_length,
+            pennation_angle_at_optimal, max_contraction_velocity, ignore_tendon_compliance,
+            ignore_activation_dynamics,
+        ],
+        m => [time_scale, activation1, activation2, mass],
+    } with {
+        tendon_force_length_curve: m.tendon_force_length_curve.clone(),
+        active_force_length_curve: m.active_force_length_curve.clone(),
+        passive_force_length_curve: m.passive_force_length_curve.clone(),
+        force_velocity_curve: m.force_velocity_curve.clone(),
+    })
+}
+
 /// One muscle of the force set: its model, path, control slot and auxiliary-state slots.
 #[derive(Debug)]
 pub struct MuscleForce {
@@ -127,6 +147,8 @@ pub struct MuscleForce {
     pub activation_state: Option<usize>,
     /// Auxiliary-state slot of its fibre length (none with a rigid tendon).
     pub fiber_length_state: Option<usize>,
+    /// Auxiliary-state slot of its fibre velocity (Delp1990Muscle_Deprecated only).
+    pub fiber_velocity_state: Option<usize>,
 }
 
 impl MuscleForce {
@@ -166,6 +188,15 @@ mod tests {
         assert_eq!(
             schutte_parameters(&OsimSchutte::default()),
             Schutte1993Parameters::default()
+        );
+    }
+
+    /// The same for Delp1990Muscle_Deprecated.
+    #[test]
+    fn reader_and_muscle_model_hold_the_same_delp_defaults() {
+        assert_eq!(
+            delp_parameters(&OsimDelp::default()),
+            Delp1990Parameters::default()
         );
     }
 

@@ -1,6 +1,6 @@
 //! [`MuscleModel`]: the muscle models forward dynamics evaluates (Millard2012EquilibriumMuscle,
-//! Thelen2003Muscle, Schutte1993Muscle_Deprecated) behind one interface, and their initial fibre
-//! length.
+//! Thelen2003Muscle, Schutte1993Muscle_Deprecated, Delp1990Muscle_Deprecated) behind one
+//! interface, and their initial fibre length.
 //!
 //! Both models share the evaluation types of [`handsim_muscle`] ([`MuscleInput`] →
 //! [`MuscleEvaluation`]); they differ in their states at `initSystem` and in their equilibrium:
@@ -11,11 +11,13 @@
 //! * Schutte (an `ActivationFiberLengthMuscle_Deprecated`): both states start at 0 (the class has
 //!   no default properties) and are used unclamped; its "equilibrium" is SIMM's
 //!   `computeIsometricForce` (static, never fails; behaviour 61).
+//! * Delp: as Schutte, with a third state, the fibre velocity (starts at 0; its derivative from
+//!   [`MuscleModel::evaluate_with_fiber_velocity`]).
 
 use handsim_muscle::{
-    compute_initial_fiber_equilibrium, thelen2003_equilibrium, Equilibrium, EquilibriumError,
-    EquilibriumState, Millard2012Muscle, Millard2012Variant, MuscleError, MuscleEvaluation,
-    MuscleInput, Schutte1993Muscle, Thelen2003Muscle,
+    compute_initial_fiber_equilibrium, thelen2003_equilibrium, Delp1990Muscle, Equilibrium,
+    EquilibriumError, EquilibriumState, Millard2012Muscle, Millard2012Variant, MuscleError,
+    MuscleEvaluation, MuscleInput, Schutte1993Muscle, Thelen2003Muscle,
 };
 
 /// The properties every muscle model has that the simulator reads (a copy, in SI).
@@ -40,6 +42,8 @@ pub enum MuscleModel {
     Thelen2003(Box<Thelen2003Muscle>),
     /// `Schutte1993Muscle_Deprecated`.
     Schutte1993(Box<Schutte1993Muscle>),
+    /// `Delp1990Muscle_Deprecated`.
+    Delp1990(Box<Delp1990Muscle>),
 }
 
 impl MuscleModel {
@@ -49,6 +53,7 @@ impl MuscleModel {
             MuscleModel::Millard2012(_) => "Millard2012EquilibriumMuscle",
             MuscleModel::Thelen2003(_) => "Thelen2003Muscle",
             MuscleModel::Schutte1993(_) => "Schutte1993Muscle_Deprecated",
+            MuscleModel::Delp1990(_) => "Delp1990Muscle_Deprecated",
         }
     }
 
@@ -82,6 +87,16 @@ impl MuscleModel {
                     ignore_tendon_compliance: p.ignore_tendon_compliance,
                 }
             }
+            // not properties of the class: OpenSim starts both states at 0
+            MuscleModel::Delp1990(m) => {
+                let p = m.parameters();
+                MuscleDefaults {
+                    default_activation: 0.0,
+                    default_fiber_length: 0.0,
+                    ignore_activation_dynamics: p.ignore_activation_dynamics,
+                    ignore_tendon_compliance: p.ignore_tendon_compliance,
+                }
+            }
         }
     }
 
@@ -90,7 +105,9 @@ impl MuscleModel {
         match self {
             MuscleModel::Millard2012(m) => m.variant() == Millard2012Variant::RigidTendon,
             // Thelen and Schutte refuse a rigid tendon (`new`).
-            MuscleModel::Thelen2003(_) | MuscleModel::Schutte1993(_) => false,
+            MuscleModel::Thelen2003(_) | MuscleModel::Schutte1993(_) | MuscleModel::Delp1990(_) => {
+                false
+            }
         }
     }
 
@@ -118,6 +135,11 @@ impl MuscleModel {
         }
     }
 
+    /// Whether it has a fibre-velocity state (Delp1990's third state).
+    pub fn has_fiber_velocity_state(&self) -> bool {
+        matches!(self, MuscleModel::Delp1990(_))
+    }
+
     /// Whether the fibre equilibrium uses the path's lengthening speed (Thelen's only).
     pub fn equilibrium_uses_speed(&self) -> bool {
         matches!(self, MuscleModel::Thelen2003(_))
@@ -128,7 +150,7 @@ impl MuscleModel {
         match self {
             MuscleModel::Millard2012(m) => m.clamp_activation(activation),
             MuscleModel::Thelen2003(m) => m.clamp_activation(activation),
-            MuscleModel::Schutte1993(_) => activation,
+            MuscleModel::Schutte1993(_) | MuscleModel::Delp1990(_) => activation,
         }
     }
 
@@ -137,16 +159,32 @@ impl MuscleModel {
         match self {
             MuscleModel::Millard2012(m) => m.min_fiber_length(),
             MuscleModel::Thelen2003(m) => m.min_fiber_length(),
-            MuscleModel::Schutte1993(_) => 0.0,
+            MuscleModel::Schutte1993(_) | MuscleModel::Delp1990(_) => 0.0,
         }
     }
 
-    /// One full evaluation (length, velocity, force levels and state derivatives).
+    /// One full evaluation (length, velocity, force levels and state derivatives); a Delp muscle
+    /// is evaluated with its fibre-velocity state at 0 (use
+    /// [`MuscleModel::evaluate_with_fiber_velocity`]).
     pub fn evaluate(&self, input: &MuscleInput) -> Result<MuscleEvaluation, MuscleError> {
+        self.evaluate_with_fiber_velocity(input, 0.0)
+            .map(|(e, _)| e)
+    }
+
+    /// [`MuscleModel::evaluate`] with the fibre-velocity state `fiber_velocity` (m/s), also
+    /// giving that state's derivative (m/s²; 0 for the models without it).
+    pub fn evaluate_with_fiber_velocity(
+        &self,
+        input: &MuscleInput,
+        fiber_velocity: f64,
+    ) -> Result<(MuscleEvaluation, f64), MuscleError> {
         match self {
-            MuscleModel::Millard2012(m) => m.evaluate(input),
-            MuscleModel::Thelen2003(m) => m.evaluate(input),
-            MuscleModel::Schutte1993(m) => m.evaluate(input),
+            MuscleModel::Millard2012(m) => m.evaluate(input).map(|e| (e, 0.0)),
+            MuscleModel::Thelen2003(m) => m.evaluate(input).map(|e| (e, 0.0)),
+            MuscleModel::Schutte1993(m) => m.evaluate(input).map(|e| (e, 0.0)),
+            MuscleModel::Delp1990(m) => m
+                .evaluate(input, fiber_velocity)
+                .map(|e| (e.evaluation, e.fiber_velocity_derivative)),
         }
     }
 
@@ -159,6 +197,7 @@ impl MuscleModel {
             }
             MuscleModel::Thelen2003(m) => m.initial_fiber_length(),
             MuscleModel::Schutte1993(m) => m.parameters().default_fiber_length,
+            MuscleModel::Delp1990(_) => 0.0,
         }
     }
 
@@ -183,6 +222,15 @@ impl MuscleModel {
                     path_length,
                     lengthening_speed,
                 )
+            }
+            MuscleModel::Delp1990(m) => {
+                let r = m.isometric_force(activation, path_length);
+                Ok(Equilibrium::Converged(EquilibriumState {
+                    fiber_length: r.fiber_length,
+                    tendon_force: r.tendon_force,
+                    residual: r.error_force,
+                    iterations: r.iterations,
+                }))
             }
             MuscleModel::Schutte1993(m) => {
                 let r = m.isometric_force(activation, path_length);

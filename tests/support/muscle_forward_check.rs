@@ -117,9 +117,14 @@ pub fn check_variant(name: &str, v: &Value, run: &PreparedRun) {
                 os_d[j]
             );
         }
-        // muscle outputs at that state: one recorded evaluation
+        // muscle outputs at that state: one recorded evaluation (a reference with an empty
+        // `muscles` object records none: OpenSim cannot report them for Delp1990)
         let ws_outputs = run.forward.muscle_outputs(&st, &run.controls).unwrap();
+        let recorded = v["muscles"].as_object().is_none_or(|o| !o.is_empty());
         for (mi, m) in run.forces.muscles().iter().enumerate() {
+            if !recorded {
+                break;
+            }
             let o = &v["muscles"][&m.name];
             let r = ws_outputs[mi];
             for (key, ours) in [

@@ -4,7 +4,7 @@ use handsim_functions::Function;
 use serde::Serialize;
 
 use crate::frame_ref::{FrameRef, Vec3};
-use crate::muscle::{Millard2012Muscle, Schutte1993Muscle, Thelen2003Muscle};
+use crate::muscle::{Delp1990Muscle, Millard2012Muscle, Schutte1993Muscle, Thelen2003Muscle};
 use crate::path::GeometryPath;
 
 /// A force element, with the properties common to all types.
@@ -27,6 +27,8 @@ pub enum ForceKind {
     Thelen2003(Box<Thelen2003Muscle>),
     /// `Schutte1993Muscle_Deprecated` (also `Schutte1993Muscle` of files before 4.0).
     Schutte1993(Box<Schutte1993Muscle>),
+    /// `Delp1990Muscle_Deprecated` (also `Delp1990Muscle` of files before 4.0).
+    Delp1990(Box<Delp1990Muscle>),
     /// `CoordinateLimitForce`.
     CoordinateLimit(CoordinateLimitForce),
     /// `FunctionBasedBushingForce`.
@@ -56,6 +58,7 @@ impl ForceKind {
             ForceKind::Millard2012(_) => "Millard2012EquilibriumMuscle",
             ForceKind::Thelen2003(_) => "Thelen2003Muscle",
             ForceKind::Schutte1993(_) => "Schutte1993Muscle_Deprecated",
+            ForceKind::Delp1990(_) => "Delp1990Muscle_Deprecated",
             ForceKind::CoordinateLimit(_) => "CoordinateLimitForce",
             ForceKind::FunctionBasedBushing(_) => "FunctionBasedBushingForce",
             ForceKind::ExpressionBasedCoordinate(_) => "ExpressionBasedCoordinateForce",
@@ -81,11 +84,14 @@ impl Force {
         self.kind.type_name()
     }
 
-    /// Whether this is a muscle (Millard2012, Thelen2003 or Schutte1993).
+    /// Whether this is a muscle (Millard2012, Thelen2003, Schutte1993 or Delp1990).
     pub fn is_muscle(&self) -> bool {
         matches!(
             self.kind,
-            ForceKind::Millard2012(_) | ForceKind::Thelen2003(_) | ForceKind::Schutte1993(_)
+            ForceKind::Millard2012(_)
+                | ForceKind::Thelen2003(_)
+                | ForceKind::Schutte1993(_)
+                | ForceKind::Delp1990(_)
         )
     }
 
@@ -96,6 +102,7 @@ impl Force {
             ForceKind::Millard2012(_)
                 | ForceKind::Thelen2003(_)
                 | ForceKind::Schutte1993(_)
+                | ForceKind::Delp1990(_)
                 | ForceKind::CoordinateActuator(_)
                 | ForceKind::PointActuator(_)
                 | ForceKind::TorqueActuator(_)
@@ -109,6 +116,7 @@ impl Force {
             ForceKind::Millard2012(m) => Some(&m.muscle),
             ForceKind::Thelen2003(m) => Some(&m.muscle),
             ForceKind::Schutte1993(m) => Some(&m.muscle),
+            ForceKind::Delp1990(m) => Some(&m.muscle),
             _ => None,
         }
     }

@@ -197,7 +197,7 @@ impl Model {
         self.wrap_objects.iter().position(|w| w.name == name)
     }
 
-    /// The muscles (Millard, Thelen and Schutte) with their force indices.
+    /// The muscles (Millard, Thelen, Schutte and Delp) with their force indices.
     pub fn muscles(&self) -> impl Iterator<Item = (usize, &Force)> {
         self.forces
             .iter()

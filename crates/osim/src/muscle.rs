@@ -337,3 +337,53 @@ impl Default for Schutte1993Muscle {
         }
     }
 }
+
+/// `Delp1990Muscle_Deprecated` (SIMM's muscle with a fibre mass: three states, the third the fibre
+/// velocity). Its properties are of OpenSim's old kind: curves are read only in the wrapper form
+/// `<force_velocity_curve><SimmSpline>…</SimmSpline></force_velocity_curve>` (a `<SimmSpline
+/// name="force_velocity_curve">` child is ignored by OpenSim 4.6, and here). Absent curves are
+/// `None` (OpenSim's class defaults, which the muscle model holds).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Delp1990Muscle {
+    /// Path and the generic muscle properties (`min_control` 0 when absent).
+    pub muscle: MuscleCommon,
+    /// `time_scale`, s, default 0.1.
+    pub time_scale: f64,
+    /// `activation1`, default 7.667.
+    pub activation1: f64,
+    /// `activation2`, default 1.459854.
+    pub activation2: f64,
+    /// `mass` (normalized), default 0.00287.
+    pub mass: f64,
+    /// `tendon_force_length_curve`, `None` if absent.
+    pub tendon_force_length_curve: Option<Function>,
+    /// `active_force_length_curve`, `None` if absent.
+    pub active_force_length_curve: Option<Function>,
+    /// `passive_force_length_curve`, `None` if absent.
+    pub passive_force_length_curve: Option<Function>,
+    /// `force_velocity_curve`, `None` if absent.
+    pub force_velocity_curve: Option<Function>,
+    /// Initial activation state. Not a property: OpenSim starts it at 0 (never written).
+    pub default_activation: f64,
+}
+
+impl Default for Delp1990Muscle {
+    /// OpenSim's defaults, with an empty path.
+    fn default() -> Self {
+        Delp1990Muscle {
+            muscle: MuscleCommon {
+                min_control: 0.0,
+                ..MuscleCommon::default()
+            },
+            time_scale: 0.1,
+            activation1: 7.667,
+            activation2: 1.459854,
+            mass: 0.00287,
+            tendon_force_length_curve: None,
+            active_force_length_curve: None,
+            passive_force_length_curve: None,
+            force_velocity_curve: None,
+            default_activation: 0.0,
+        }
+    }
+}

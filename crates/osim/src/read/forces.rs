@@ -9,7 +9,7 @@ use crate::error::ErrorKind;
 use crate::model::*;
 use crate::node::{Node, Res};
 
-const FORCE_TYPES: &str = "Millard2012EquilibriumMuscle, Thelen2003Muscle, Schutte1993Muscle_Deprecated, CoordinateLimitForce, \
+const FORCE_TYPES: &str = "Millard2012EquilibriumMuscle, Thelen2003Muscle, Schutte1993Muscle_Deprecated, Delp1990Muscle_Deprecated, CoordinateLimitForce, \
 FunctionBasedBushingForce, ExpressionBasedCoordinateForce, CoordinateActuator, PointActuator, TorqueActuator, \
 Ligament, PathActuator, HuntCrossleyForce, ElasticFoundationForce";
 
@@ -39,6 +39,7 @@ impl<'a> Reader<'a> {
                 "Millard2012EquilibriumMuscle"
                     | "Thelen2003Muscle"
                     | "Schutte1993Muscle_Deprecated"
+                    | "Delp1990Muscle_Deprecated"
                     | "CoordinateLimitForce"
                     | "FunctionBasedBushingForce"
                     | "ExpressionBasedCoordinateForce"
@@ -155,6 +156,33 @@ impl<'a> Reader<'a> {
                 };
                 self.check_children(f, SCHUTTE_KNOWN, "Schutte1993Muscle_Deprecated");
                 ForceKind::Schutte1993(Box::new(m))
+            }
+            "Delp1990Muscle_Deprecated" => {
+                let d = Delp1990Muscle::default();
+                let mut muscle = self.read_muscle_common(f, path)?;
+                muscle.min_control = f.f64_or("min_control", d.muscle.min_control)?;
+                // old-style properties: OpenSim reads a curve only in its wrapper element
+                let curve = |prop: &str| -> Res<Option<Function>> {
+                    if f.child(prop).is_some() {
+                        function_prop(f, prop)
+                    } else {
+                        Ok(None)
+                    }
+                };
+                let m = Delp1990Muscle {
+                    muscle,
+                    time_scale: f.f64_or("time_scale", d.time_scale)?,
+                    activation1: f.f64_or("activation1", d.activation1)?,
+                    activation2: f.f64_or("activation2", d.activation2)?,
+                    mass: f.f64_or("mass", d.mass)?,
+                    tendon_force_length_curve: curve("tendon_force_length_curve")?,
+                    active_force_length_curve: curve("active_force_length_curve")?,
+                    passive_force_length_curve: curve("passive_force_length_curve")?,
+                    force_velocity_curve: curve("force_velocity_curve")?,
+                    default_activation: d.default_activation,
+                };
+                self.check_children(f, SCHUTTE_KNOWN, "Delp1990Muscle_Deprecated");
+                ForceKind::Delp1990(Box::new(m))
             }
             "CoordinateLimitForce" => {
                 let c = CoordinateLimitForce {

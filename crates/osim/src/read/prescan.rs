@@ -33,6 +33,7 @@ const SETS: &[(&str, &[&str])] = &[
             "Millard2012EquilibriumMuscle",
             "Thelen2003Muscle",
             "Schutte1993Muscle_Deprecated",
+            "Delp1990Muscle_Deprecated",
             "CoordinateLimitForce",
             "FunctionBasedBushingForce",
             "ExpressionBasedCoordinateForce",

@@ -7,7 +7,7 @@ use crate::model::Model;
 use super::contact::write_contact_force;
 use super::frames::{frame_path, write_owned_frames};
 use super::function::function_prop;
-use super::muscles::{write_millard, write_schutte, write_thelen};
+use super::muscles::{write_delp, write_millard, write_schutte, write_thelen};
 use super::paths::write_geometry_path;
 use super::xml_out::XmlOut;
 
@@ -33,6 +33,7 @@ pub(super) fn write_forces(out: &mut XmlOut, m: &Model) {
             ForceKind::Millard2012(mu) => write_millard(out, m, mu),
             ForceKind::Thelen2003(mu) => write_thelen(out, m, mu),
             ForceKind::Schutte1993(mu) => write_schutte(out, m, mu),
+            ForceKind::Delp1990(mu) => write_delp(out, m, mu),
             ForceKind::CoordinateLimit(c) => {
                 out.text("coordinate", coordinate(c.coordinate));
                 out.num("upper_stiffness", c.upper_stiffness);

@@ -138,6 +138,7 @@ fn renumber(m: &mut Model, new_index: &[usize]) {
             ForceKind::Millard2012(mu) => path(&mut mu.muscle.path),
             ForceKind::Thelen2003(mu) => path(&mut mu.muscle.path),
             ForceKind::Schutte1993(mu) => path(&mut mu.muscle.path),
+            ForceKind::Delp1990(mu) => path(&mut mu.muscle.path),
             ForceKind::Ligament(l) => path(&mut l.path),
             ForceKind::PathActuator(a) => path(&mut a.path),
             ForceKind::CoordinateLimit(_)

@@ -1,12 +1,14 @@
-//! Millard2012EquilibriumMuscle, Thelen2003Muscle and Schutte1993Muscle_Deprecated properties,
-//! curves included.
+//! Millard2012EquilibriumMuscle, Thelen2003Muscle, Schutte1993Muscle_Deprecated and
+//! Delp1990Muscle_Deprecated properties, curves included.
 //!
 //! Every property is written explicitly (values as the typed model holds them, which are the
 //! file's values or OpenSim's defaults), so no reader default decides anything. The optional
 //! curve properties are written only when set, keeping OpenSim's "all unset ⇒ derived" rule.
 
 use crate::model::Model;
-use crate::muscle::{Millard2012Muscle, MuscleCommon, Schutte1993Muscle, Thelen2003Muscle};
+use crate::muscle::{
+    Delp1990Muscle, Millard2012Muscle, MuscleCommon, Schutte1993Muscle, Thelen2003Muscle,
+};
 
 use super::function::function_prop;
 use super::paths::write_geometry_path;
@@ -130,6 +132,26 @@ pub(super) fn write_schutte(out: &mut XmlOut, m: &Model, mu: &Schutte1993Muscle)
         ("tendon_force_length_curve", &mu.tendon_force_length_curve),
         ("active_force_length_curve", &mu.active_force_length_curve),
         ("passive_force_length_curve", &mu.passive_force_length_curve),
+    ] {
+        if let Some(f) = curve {
+            function_prop(out, prop, f);
+        }
+    }
+}
+
+/// The body of a `Delp1990Muscle_Deprecated` element: the stated curves in the wrapper form, the
+/// only one OpenSim reads for this class.
+pub(super) fn write_delp(out: &mut XmlOut, m: &Model, mu: &Delp1990Muscle) {
+    write_common(out, m, &mu.muscle);
+    out.num("time_scale", mu.time_scale);
+    out.num("activation1", mu.activation1);
+    out.num("activation2", mu.activation2);
+    out.num("mass", mu.mass);
+    for (prop, curve) in [
+        ("tendon_force_length_curve", &mu.tendon_force_length_curve),
+        ("active_force_length_curve", &mu.active_force_length_curve),
+        ("passive_force_length_curve", &mu.passive_force_length_curve),
+        ("force_velocity_curve", &mu.force_velocity_curve),
     ] {
         if let Some(f) = curve {
             function_prop(out, prop, f);
