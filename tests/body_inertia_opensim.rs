@@ -1,5 +1,5 @@
 //! OpenSim 4.6's handling of inertias no rigid body can have, and of massless bodies with an
-//! inertia (behaviour 60), on handsim's own `tests/reference/invalid_inertia/invalid_inertia.osim`
+//! inertia (behaviour 64), on handsim's own `tests/reference/invalid_inertia/invalid_inertia.osim`
 //! (reference: `tools/oracle/invalid_inertia.py` → `invalid_inertia.json`, setup
 //! `invalid_inertia.setup.json`).
 //!
@@ -12,7 +12,7 @@
 //! massless body's inertia is reset to zero, as OpenSim does (with its warning).
 //!
 //! Checked: the reader's warnings (body, line, what is wrong); OpenSim's release inertias (the
-//! unphysical ones as written — the departure, behaviour 60) and its fallback spheres, which are
+//! unphysical ones as written — the departure, behaviour 64) and its fallback spheres, which are
 //! what handsim simulates; and a 0.5 s swinging run of OpenSim with those spheres —
 //! every OpenSim state's derivatives to 1e-9 relative, handsim's own RK-Merson trajectory within
 //! 1e-4 of each state's range (`support::muscle_forward_check`, no muscles).

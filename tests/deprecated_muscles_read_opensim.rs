@@ -3,8 +3,8 @@
 //! `tools/oracle/delp_muscle.py` wrote, kept in their references under `osim`).
 //!
 //! * Every property and curve equals OpenSim's after reading; a curve is `Some` exactly when
-//!   OpenSim says the file stated it (Schutte: behaviour 59 hangs on it; Delp: the 4.x named form
-//!   is not read, behaviour 62).
+//!   OpenSim says the file stated it (Schutte: behaviour 63 hangs on it; Delp: the 4.x named form
+//!   is not read, behaviour 66).
 //! * Writing the typed model and reading it back gives the same typed model (absent curves stay
 //!   absent, so the exponential passive curve survives a round trip).
 

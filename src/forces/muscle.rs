@@ -93,7 +93,7 @@ pub fn thelen_parameters(m: &OsimThelen) -> Thelen2003Parameters {
 
 /// The muscle-model parameters of a typed `Schutte1993Muscle_Deprecated`, as written in the file
 /// (absent curves stay `None`: the muscle model knows OpenSim's defaults and the exponential
-/// passive curve, behaviour 59). Not a property: the initial fibre-length state, 0 as in OpenSim.
+/// passive curve, behaviour 63). Not a property: the initial fibre-length state, 0 as in OpenSim.
 pub fn schutte_parameters(m: &OsimSchutte) -> Schutte1993Parameters {
     same_named_fields!(Schutte1993Parameters {
         m.muscle => [

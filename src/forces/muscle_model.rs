@@ -10,7 +10,7 @@
 //!   its equilibrium shares the path's lengthening speed between fibre and tendon.
 //! * Schutte (an `ActivationFiberLengthMuscle_Deprecated`): both states start at 0 (the class has
 //!   no default properties) and are used unclamped; its "equilibrium" is SIMM's
-//!   `computeIsometricForce` (static, never fails; behaviour 61).
+//!   `computeIsometricForce` (static, never fails; behaviour 65).
 //! * Delp: as Schutte, with a third state, the fibre velocity (starts at 0; its derivative from
 //!   [`MuscleModel::evaluate_with_fiber_velocity`]).
 

@@ -48,7 +48,7 @@ impl Model {
     ///   behaviour 22), loop-closing WeldJoint/BallJoint as OpenSim's `<joint>_Loop` Weld/Point
     ///   constraints, coordinate locks (PrescribedMotion q = default_value) and prescribed
     ///   functions of time;
-    /// * body inertias as OpenSim 4.6's `Body::getInertia` gives them (behaviour 60): zero for a
+    /// * body inertias as OpenSim 4.6's `Body::getInertia` gives them (behaviour 64): zero for a
     ///   massless body, OpenSim's fallback sphere for one Simbody's check refuses (the reader
     ///   warns), else as written;
     /// * one [`super::PathInfo`] per force with a GeometryPath (muscles, ligaments).
@@ -242,7 +242,7 @@ impl Model {
                 name: ob.name.clone(),
                 mass: ob.mass,
                 mass_center: ob.mass_center,
-                // OpenSim's Body::getInertia (behaviour 60): a massless body's inertia is
+                // OpenSim's Body::getInertia (behaviour 64): a massless body's inertia is
                 // reset to zero (MoBL's thorax), one Simbody refuses becomes OpenSim's
                 // fallback sphere (the reader warns), any other is used as given.
                 inertia: handsim_osim::body_inertia::opensim_inertia(ob.mass, &ob.inertia),

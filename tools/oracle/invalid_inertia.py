@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""OpenSim 4.6 reference for bodies with invalid inertias (behaviour 60): handsim's own
+"""OpenSim 4.6 reference for bodies with invalid inertias (behaviour 64): handsim's own
 tests/reference/invalid_inertia/invalid_inertia.osim (a body on a universal joint with inertia 8.5 50 8.5 —
 triangle inequality violated —, a massless body with inertia 1 1 1 welded to it, a pendulum whose
 product of inertia 0.9 exceeds Ixx/2), setup invalid_inertia.setup.json in the same folder (schema

@@ -5,7 +5,7 @@
 //! An `ActivationFiberLengthMuscle_Deprecated` with a *third* state, the fibre velocity `v`: the
 //! fibre has a mass between tendon and fibres, so its length is integrated twice. In SIMM's
 //! normalized units (lengths over `l_opt`, time over `time_scale` τ, forces over F_iso), with the
-//! states used as they are (no clamps, behaviour 61):
+//! states used as they are (no clamps, behaviour 65):
 //! 1. `ȧ` as Schutte's ([`crate::schutte1993`]): `(e − a)(a₁e + a₂)/τ` if `e ≥ a`, else
 //!    `(e − a)a₂/τ`;
 //! 2. `ṽ = v·τ/l_opt`, `l̃ᶜᴱ = lᶜᴱ/l_opt`, `φ` = [`calc_pennation`]`(l̃ᶜᴱ, 1, φ_opt)`,

@@ -17,7 +17,7 @@
 //!   its slope, as in SIMM) and `k_M = F_iso/l_opt·(fal + fpe)`; after each step a tendon below
 //!   `l_s` is reset as above (without the `w` floor).
 //!
-//! OpenSim never reports failure: after 100 iterations the last length is used (behaviour 61).
+//! OpenSim never reports failure: after 100 iterations the last length is used (behaviour 65).
 
 use crate::deprecated_pennation::calc_pennation;
 

@@ -10,7 +10,7 @@
 //! 2. `l̃ᶜᴱ = lᶜᴱ/l_opt`, `φ` from [`calc_pennation`]`(l̃ᶜᴱ, 1, φ_opt)`, normalized tendon length
 //!    `l̃ᵀ = L/l_opt − l̃ᶜᴱ cos φ`, tendon strain `ε = (l̃ᵀ − l̃_s)/l̃_s` with `l̃_s = l_s/l_opt`,
 //!    `fse = 0` if `ε < 0` else the tendon curve at `ε`;
-//! 3. `fpe` the passive curve at `l̃ᶜᴱ` (the exponential when the file states none, behaviour 59),
+//! 3. `fpe` the passive curve at `l̃ᶜᴱ` (the exponential when the file states none, behaviour 63),
 //!    `fal = max(0, active curve)`;
 //! 4. `|cos φ| ≤ 2e-13` (fibres at 90°): `l̇ᶜᴱ = 0` while the tendon is slack, otherwise a stiff-tendon
 //!    estimate `L̇·τ/l_opt·cos φ'` with `φ'` the pennation of a fibre `√(h² + w²)/l_opt` long,
@@ -77,7 +77,7 @@ pub struct Schutte1993Parameters {
     pub tendon_force_length_curve: Option<Function>,
     /// `active_force_length_curve` (of `l̃ᶜᴱ`), `None` = default spline.
     pub active_force_length_curve: Option<Function>,
-    /// `passive_force_length_curve` (of `l̃ᶜᴱ`), `None` = the exponential (behaviour 59).
+    /// `passive_force_length_curve` (of `l̃ᶜᴱ`), `None` = the exponential (behaviour 63).
     pub passive_force_length_curve: Option<Function>,
     /// Initial activation state (not a property: OpenSim starts the state at 0).
     pub default_activation: f64,

@@ -4,7 +4,7 @@
 //! The tendon, active and passive force–length curves are `Function` properties of the file.
 //! Absent ones are OpenSim's constructed defaults, the `SimmSpline`s below (SIMM's tables: tendon
 //! force over strain, active and passive fibre force over `l̃ᶜᴱ`). The passive curve has a quirk
-//! (behaviour 59): when the file does **not** state `passive_force_length_curve`, OpenSim does not
+//! (behaviour 63): when the file does **not** state `passive_force_length_curve`, OpenSim does not
 //! evaluate its default spline but Raasch and Schutte's exponential `e^{8(l̃ᶜᴱ − 1)}/e⁴`
 //! (`calcNonzeroPassiveForce`, 1 at `l̃ᶜᴱ = 1.5`, never 0); a stated curve — even one equal to the
 //! default — is evaluated as given.

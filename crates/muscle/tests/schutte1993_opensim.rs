@@ -132,7 +132,7 @@ fn class_defaults_match_opensim() {
 
 #[test]
 fn the_synthetic_file_states_what_the_oracle_says() {
-    // the stated flags drive the passive-curve quirk (behaviour 59): check the oracle saw them
+    // the stated flags drive the passive-curve quirk (behaviour 63): check the oracle saw them
     let r = reference();
     let synthetic = r["models"]
         .as_array()

@@ -1,7 +1,7 @@
 //! The inertia OpenSim 4.6 gives a body (`Body::getInertia`), and what handsim gives it.
 //!
 //! OpenSim reads `mass` and the Vec6 `inertia` (`Ixx Iyy Izz Ixy Ixz Iyz` about the mass centre)
-//! and then (behaviour 60):
+//! and then (behaviour 64):
 //! * a massless body (`|m| ≤ SignificantReal`) with an inertia of norm above SignificantReal gets
 //!   **zero** inertia, with the warning "Body 'b' is massless but nonzero inertia provided.
 //!   Inertia reset to zero.";
@@ -15,7 +15,7 @@
 //! (Debian's) does check — inside its own `realizeTopology`, out of reach of the caller — so
 //! handsim cannot simulate such an inertia; it takes OpenSim's own fallback, the sphere, and the
 //! reader warns with the body's name, line and both values. A departure from the release OpenSim
-//! (same as a debug-built OpenSim), documented in behaviour 60.
+//! (same as a debug-built OpenSim), documented in behaviour 64.
 
 use handsim_functions::SIGNIFICANT_REAL;
 

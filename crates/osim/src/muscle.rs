@@ -294,7 +294,7 @@ impl Default for Thelen2003Muscle {
 /// Its generic properties have the `Muscle` class defaults (`min_control` 0 when absent). A curve
 /// property absent from the file is `None`: the muscle model then uses OpenSim's constructed
 /// default — and for `passive_force_length_curve` OpenSim's exponential instead of any curve
-/// (behaviour 59), which is why absence is kept rather than filled in here.
+/// (behaviour 63), which is why absence is kept rather than filled in here.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Schutte1993Muscle {
     /// Path and the generic muscle properties.

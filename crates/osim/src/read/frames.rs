@@ -56,7 +56,7 @@ impl<'a> Reader<'a> {
                 ));
             }
             let inertia = b.vec_or("inertia", [0.0; 6])?;
-            // what OpenSim 4.6 does with it (behaviour 60), said out loud
+            // what OpenSim 4.6 does with it (behaviour 64), said out loud
             let inertia_node = b.child("inertia");
             let at = inertia_node.as_ref().unwrap_or(b);
             if crate::body_inertia::massless_with_inertia(mass, &inertia) {

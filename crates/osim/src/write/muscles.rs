@@ -120,7 +120,7 @@ pub(super) fn write_thelen(out: &mut XmlOut, m: &Model, mu: &Thelen2003Muscle) {
 }
 
 /// The body of a `Schutte1993Muscle_Deprecated` element. Only the curves the file stated are
-/// written: an absent passive curve means OpenSim's exponential (behaviour 59), so writing the
+/// written: an absent passive curve means OpenSim's exponential (behaviour 63), so writing the
 /// default spline would change the muscle.
 pub(super) fn write_schutte(out: &mut XmlOut, m: &Model, mu: &Schutte1993Muscle) {
     write_common(out, m, &mu.muscle);
