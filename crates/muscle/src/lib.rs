@@ -1,4 +1,5 @@
-//! OpenSim 4.6's `Millard2012EquilibriumMuscle`, reproduced number for number.
+//! OpenSim 4.6's `Millard2012EquilibriumMuscle`, `Thelen2003Muscle` and `Schutte1993Muscle_Deprecated`,
+//! reproduced number for number.
 //!
 //! The crate knows curves, pennation, equilibrium, fibre velocity and activation — not bodies,
 //! paths, XML or Simbody. It takes numbers (a [`Millard2012Parameters`], the path length and
@@ -14,6 +15,10 @@
 //! | first-order activation dynamics | [`activation`] |
 //! | parameters, fix-ups, per-evaluation quantities | [`millard2012`] |
 //! | static fibre equilibrium (`computeInitialFiberEquilibrium`) | [`equilibrium`] |
+//! | Thelen2003Muscle: parameters and evaluation, curves, force–velocity, equilibrium | [`thelen2003`], [`thelen2003_curves`], [`thelen2003_force_velocity`], [`thelen2003_equilibrium`] |
+//! | Schutte1993Muscle_Deprecated: parameters and evaluation, default curves, fibre velocity | [`schutte1993`], [`schutte1993_curves`], [`schutte1993_force_velocity`] |
+//! | Delp1990Muscle_Deprecated (three states: fibre mass): parameters and evaluation, default force–velocity curve | [`delp1990`], [`delp1990_curves`] |
+//! | the deprecated muscles' pennation and initial fibre length (`computeIsometricForce`) | [`deprecated_pennation`], [`deprecated_isometric_force`] |
 //!
 //! Construction validates every parameter as OpenSim does and returns a [`MuscleError`]
 //! instead of throwing; evaluation never panics and allocates nothing.
@@ -39,16 +44,24 @@
 
 pub mod activation;
 pub mod curves;
+pub mod delp1990;
+pub mod delp1990_curves;
+pub mod deprecated_isometric_force;
+pub mod deprecated_pennation;
 pub mod equilibrium;
 mod error;
 pub mod millard2012;
 pub mod pennation;
+pub mod schutte1993;
+pub mod schutte1993_curves;
+pub mod schutte1993_force_velocity;
 pub mod thelen2003;
 pub mod thelen2003_curves;
 pub mod thelen2003_equilibrium;
 pub mod thelen2003_force_velocity;
 
 pub use activation::FirstOrderActivation;
+pub use delp1990::{Delp1990Evaluation, Delp1990Muscle, Delp1990Parameters};
 pub use equilibrium::{compute_initial_fiber_equilibrium, Equilibrium, EquilibriumState};
 pub use error::{EquilibriumError, MuscleError};
 pub use millard2012::{
@@ -56,6 +69,7 @@ pub use millard2012::{
     MuscleEvaluation, MuscleInput, VelocityInfo,
 };
 pub use pennation::FixedWidthPennation;
+pub use schutte1993::{Schutte1993Muscle, Schutte1993Parameters};
 pub use thelen2003::{Thelen2003Muscle, Thelen2003Parameters};
 
 /// SimTK's `SignificantReal` = ε^(7/8) ≈ 2.0e-14 (defined in handsim-functions; re-exported

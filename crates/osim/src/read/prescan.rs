@@ -32,6 +32,8 @@ const SETS: &[(&str, &[&str])] = &[
         &[
             "Millard2012EquilibriumMuscle",
             "Thelen2003Muscle",
+            "Schutte1993Muscle_Deprecated",
+            "Delp1990Muscle_Deprecated",
             "CoordinateLimitForce",
             "FunctionBasedBushingForce",
             "ExpressionBasedCoordinateForce",
