@@ -571,12 +571,8 @@ pub fn static_optimization(
                         let speed = kst
                             .lengthening_speed(*path)
                             .map_err(|e| fail(format!("{}: {e}", a.name)))?;
-                        inextensible_active_force(m, length, speed).ok_or_else(|| {
-                            fail(format!(
-                                "{}: the Thelen force-velocity inversion did not converge",
-                                a.name
-                            ))
-                        })?
+                        inextensible_active_force(m, length, speed)
+                            .map_err(|e| fail(format!("{}: {e}", a.name)))?
                     } else {
                         a.gain
                     };
@@ -718,12 +714,25 @@ pub fn static_optimization(
     })
 }
 
-/// A muscle's `calcInextensibleTendonActiveFiberForce(s, 1)` (N).
-fn inextensible_active_force(m: &MuscleModel, length: f64, speed: f64) -> Option<f64> {
+/// A muscle's `calcInextensibleTendonActiveFiberForce(s, 1)` (N), or why it has none.
+fn inextensible_active_force(
+    m: &MuscleModel,
+    length: f64,
+    speed: f64,
+) -> std::result::Result<f64, String> {
     match m {
         MuscleModel::Millard2012(m) => {
-            Some(m.inextensible_tendon_active_fiber_force(1.0, length, speed))
+            Ok(m.inextensible_tendon_active_fiber_force(1.0, length, speed))
         }
-        MuscleModel::Thelen2003(m) => m.inextensible_tendon_active_fiber_force(1.0, length, speed),
+        MuscleModel::Thelen2003(m) => m
+            .inextensible_tendon_active_fiber_force(1.0, length, speed)
+            .ok_or_else(|| "the Thelen force-velocity inversion did not converge".to_string()),
+        // Not reproduced yet: refused by name rather than given a made-up capacity.
+        MuscleModel::Schutte1993(_) | MuscleModel::Delp1990(_) => Err(
+            "static optimisation with use_muscle_physiology does not support the deprecated \
+             muscle types (Schutte1993Muscle_Deprecated, Delp1990Muscle_Deprecated) yet; run \
+             with --ignore-muscle-physiology"
+                .to_string(),
+        ),
     }
 }
