@@ -13,13 +13,17 @@
 //! | objective terms, time means, wrist drift | `objective` |
 //! | the result and `report.json`, files written | `report` |
 //! | `grip.sto` | `grip_table` |
+//! | a task as a study's objective (parameters, metrics, hash) | `task_objective` |
+//! | SHA-256 of the task's files | `sha256` |
 
 mod contact_normal;
 mod grip_table;
 mod objective;
 mod outputs;
 mod report;
+mod sha256;
 mod task_kinematics;
+mod task_objective;
 mod task_runner;
 mod vector;
 
@@ -30,5 +34,7 @@ pub use objective::{
 };
 pub use outputs::OutputSeries;
 pub use report::{TaskResult, REPORT_SCHEMA};
+pub use sha256::Sha256;
 pub use task_kinematics::SimulatorKinematics;
+pub use task_objective::{task_hash, TaskObjective};
 pub use task_runner::{RunOptions, TaskOptions, TaskRunner};

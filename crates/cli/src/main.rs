@@ -17,6 +17,11 @@
 //!
 //! * `handsim task show TASK` / `handsim task run TASK (--controls F.json | --controls-at V)
 //!   --out DIR` — a task file applied, and run end to end (see [`task`]).
+//! * `handsim study TASK [--runs N] [--optimizer sa|cmaes] [--seed S] [--threads T]
+//!   [--max-evaluations E] [--shard I/N] [--resume] [--postures all] --out DIR` and
+//!   `handsim study merge DIR... --out DIR` — seeded, parallel, resumable optimisation studies
+//!   of a task (see [`study`]).
+//! * `handsim plot STUDY_DIR... --out DIR` — the SVG figures of study folders (see [`plot`]).
 //!
 //! Errors are printed as `error: <located message>` on stderr with exit code 2.
 #![warn(missing_docs)]
@@ -28,6 +33,8 @@ mod check;
 mod forward;
 mod inspect;
 mod opensim_script;
+mod plot;
+mod study;
 mod task;
 
 use std::path::PathBuf;
@@ -81,6 +88,12 @@ enum Command {
     /// Task files (handsim-task-1): show the applied task, run it.
     #[command(subcommand)]
     Task(task::TaskCommand),
+    /// Optimisation studies of a task: many seeded runs in parallel, checkpointed, resumable,
+    /// sharded; `study merge` combines shards.
+    Study(study::StudyArgs),
+    /// SVG figures of study folders (grip by posture, digit shares, activations, pinch
+    /// components, convergence).
+    Plot(plot::PlotArgs),
 }
 
 #[derive(Subcommand, Debug)]
@@ -106,6 +119,8 @@ fn main() -> ExitCode {
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
         Command::Bench(BenchCommand::Forward(args)) => bench_forward::run_forward(&args),
         Command::Task(command) => task::run(&command),
+        Command::Study(args) => study::run(&args),
+        Command::Plot(args) => plot::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

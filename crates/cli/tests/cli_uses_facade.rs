@@ -1,7 +1,8 @@
-//! The CLI's `forward`, `analyze` and `task` commands go through the facade (`handsim::Simulator`,
-//! `ForwardRun`, `Trajectory`), not the internals it covers: their sources name none of the
-//! simulator's internal entry points. (`bench paths` keeps `State` for its timed loop;
-//! `inspect` describes models that may not build; `bench forward` times the integrator.)
+//! The CLI's `forward`, `analyze`, `task`, `study` and `plot` commands go through the facade
+//! (`handsim::Simulator`, `ForwardRun`, `Trajectory`, the task runner), not the internals it
+//! covers: their sources name none of the simulator's internal entry points. (`bench paths`
+//! keeps `State` for its timed loop; `inspect` describes models that may not build; `bench
+//! forward` times the integrator.)
 
 use std::path::Path;
 
@@ -22,7 +23,7 @@ const INTERNALS: &[&str] = &[
 fn forward_and_analyze_use_only_the_facade() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut found = Vec::new();
-    for file in ["forward.rs", "analyze.rs", "task.rs"] {
+    for file in ["forward.rs", "analyze.rs", "task.rs", "study.rs", "plot.rs"] {
         let text = std::fs::read_to_string(src.join(file)).unwrap();
         for (n, line) in text.lines().enumerate() {
             for needle in INTERNALS {
