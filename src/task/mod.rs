@@ -36,5 +36,5 @@ pub use outputs::OutputSeries;
 pub use report::{TaskResult, REPORT_SCHEMA};
 pub use sha256::Sha256;
 pub use task_kinematics::SimulatorKinematics;
-pub use task_objective::{task_hash, TaskObjective};
+pub use task_objective::TaskObjective;
 pub use task_runner::{RunOptions, TaskOptions, TaskRunner};

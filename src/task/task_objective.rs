@@ -52,7 +52,7 @@ pub struct TaskObjective {
 
 impl TaskObjective {
     /// The study objective of an opened task. Reads the task files (the extended ones too) and
-    /// the base model again for the task's hash ([`task_hash`]).
+    /// the base model again for the task's hash ([`TaskObjective::task_hash`]).
     pub fn new(runner: TaskRunner) -> Result<TaskObjective> {
         let task = load_task(runner.task_file())?;
         let texts: Vec<&str> = task.files.iter().map(|f| f.text.as_str()).collect();
@@ -64,7 +64,7 @@ impl TaskObjective {
         })?;
         let id = TaskId {
             name: runner.applied().name.clone(),
-            hash: task_hash(&texts, &model),
+            hash: TaskObjective::task_hash(&texts, &model),
         };
         let names: Vec<String> = runner
             .free_controls()
@@ -80,6 +80,24 @@ impl TaskObjective {
             lower,
             upper,
         })
+    }
+
+    /// The hash that identifies a task in `study.json`: SHA-256, as 64 hex digits, of every task
+    /// file's text (the extended files first, as loaded) and then the base model file's bytes, each
+    /// framed as `<tag>\n<length in bytes>\n<content>` with tag `task` or `model`, so that moving
+    /// bytes from one file to the next changes the hash. Generated meshes are not hashed: the task
+    /// files define them.
+    pub fn task_hash(task_texts: &[&str], model: &[u8]) -> String {
+        let mut h = Sha256::new();
+        let mut frame = |tag: &str, bytes: &[u8]| {
+            h.update(format!("{tag}\n{}\n", bytes.len()).as_bytes());
+            h.update(bytes);
+        };
+        for t in task_texts {
+            frame("task", t.as_bytes());
+        }
+        frame("model", model);
+        h.hex()
     }
 
     /// The task's runner.
@@ -181,24 +199,6 @@ fn main_force(terms: &[Term], result: &TaskResult) -> Option<f64> {
     })
 }
 
-/// The hash that identifies a task in `study.json`: SHA-256, as 64 hex digits, of every task
-/// file's text (the extended files first, as loaded) and then the base model file's bytes, each
-/// framed as `<tag>\n<length in bytes>\n<content>` with tag `task` or `model`, so that moving
-/// bytes from one file to the next changes the hash. Generated meshes are not hashed: the task
-/// files define them.
-pub fn task_hash(task_texts: &[&str], model: &[u8]) -> String {
-    let mut h = Sha256::new();
-    let mut frame = |tag: &str, bytes: &[u8]| {
-        h.update(format!("{tag}\n{}\n", bytes.len()).as_bytes());
-        h.update(bytes);
-    };
-    for t in task_texts {
-        frame("task", t.as_bytes());
-    }
-    frame("model", model);
-    h.hex()
-}
-
 impl StudyObjective for TaskObjective {
     type Error = Error;
 
@@ -250,10 +250,11 @@ impl StudyObjective for TaskObjective {
 
 #[cfg(test)]
 mod tests {
-    use super::task_hash;
+    use super::TaskObjective;
 
     #[test]
     fn task_hash_frames_each_file() {
+        let task_hash = TaskObjective::task_hash;
         let a = task_hash(&["ab", "c"], b"model");
         assert_eq!(a.len(), 64);
         assert_ne!(a, task_hash(&["a", "bc"], b"model"));

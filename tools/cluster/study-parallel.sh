@@ -4,7 +4,7 @@
 #
 #   tools/cluster/study-parallel.sh SHARDS OUT TASK [handsim study flags...]
 #
-# e.g. tools/cluster/study-parallel.sh 4 results/grip grip.task.json --runs 100 --optimizer sa --seed 1
+# e.g. tools/cluster/study-parallel.sh 4 results/grip tasks/arms-grip.toml --runs 100 --optimizer sa --seed 1
 #
 # Each job I runs
 #   handsim study TASK FLAGS --shard I/SHARDS --threads THREADS --resume --out OUT/shard-I

@@ -4,7 +4,7 @@
 #
 #   tools/cluster/study-slurm.sh SHARDS OUT TASK [handsim study flags...]
 #
-# e.g. tools/cluster/study-slurm.sh 20 results/grip grip.task.json --runs 100 --optimizer sa --seed 1
+# e.g. tools/cluster/study-slurm.sh 20 results/grip tasks/arms-grip.toml --runs 100 --optimizer sa --seed 1
 #
 # Each array task I runs
 #   handsim study TASK FLAGS --shard I/SHARDS --threads $SLURM_CPUS_PER_TASK --resume --out OUT/shard-I

@@ -113,7 +113,7 @@ pub struct RunArgs {
     /// Continue the study in the folder (or start it if the folder is new).
     #[arg(long)]
     pub resume: bool,
-    /// `all`: every wrist-posture variant of the grip task into OUT/<posture>/; or a comma list
+    /// `all`: every wrist-posture variant of the grip task into `OUT/<posture>/`; or a comma list
     /// of posture keys.
     #[arg(long, value_name = "all|KEY,...")]
     pub postures: Option<String>,

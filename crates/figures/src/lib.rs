@@ -16,16 +16,12 @@
 //! | 6 tenodesis MCP/PIP/DIP vs wrist | [`Tenodesis`] | [`tenodesis`] | [`load_tenodesis`] |
 //! | 7 hand opening activations, reserves | [`HandOpening`] | [`hand_opening`] | [`load_hand_opening`] |
 //!
-//! # The intended command (not yet in `handsim-cli`)
+//! # The command
 //!
-//! ```text
-//! handsim plot study DIR [--out OUT_DIR]            → render_study(DIR, OUT_DIR, &MetricNames::default())
-//! handsim plot postures KEY=DIR... --out FILE.svg   → render_grip_postures
-//! handsim plot convergence DIR... --out FILE.svg    → render_convergence(DIRS, CONVERGENCE_RUNS, FILE)
-//! handsim plot tenodesis STATES.sto --out FILE.svg  → render_tenodesis
-//! handsim plot hand-opening ACTIVATION.sto [--forces FORCE.sto] --out FILE.svg
-//!                                                   → render_hand_opening
-//! ```
+//! `handsim plot STUDY_DIR... --out DIR` (in `handsim-cli`) calls [`render_study`] for each
+//! study folder, and for several folders also [`render_grip_postures`] (folder names as posture
+//! keys) and [`render_convergence`]. [`render_tenodesis`] and [`render_hand_opening`] have no
+//! command yet.
 //!
 //! Posture keys with published values ([`reference::published_grip`]): `self_selected`,
 //! `extension_shift`, `flexion_shift`, `neutral`, `flexed`.

@@ -1,4 +1,4 @@
-//! The entry points of the future `handsim plot` command: every figure of a study folder, of a
+//! The entry points of the `handsim plot` command: every figure of a study folder, of a
 //! set of posture studies, of tenodesis states and of hand-opening results, written as SVG.
 
 use std::path::{Path, PathBuf};

@@ -2,8 +2,8 @@
 //! parallel, checkpointed and resumable, split into shards for a cluster and merged back.
 //!
 //! The engine is generic over the objective ([`StudyObjective`]: named, bounded parameters; an
-//! evaluation gives the objective, scalar metrics and a report); the grip and pinch tasks plug in
-//! from the task crate, and the `handsim study` command drives [`run_study`] and [`merge`].
+//! evaluation gives the objective, scalar metrics and a report); a task file plugs in as the
+//! `handsim` crate's `task::TaskObjective`, and the `handsim study` command drives [`run_study`] and [`merge`].
 //!
 //! * **Seeds.** Run `r` of a study seeded `S` draws its seed, its uniform random start in the
 //!   bounds and its optimiser's seed from `(S, r)` alone ([`seed`] documents the derivation), so a

@@ -1,7 +1,7 @@
 //! What a study optimises: a bounded objective over named parameters that also reports metrics.
 //!
-//! The study engine knows nothing of hands: the grip and pinch tasks implement
-//! [`StudyObjective`] in the task crate. An evaluation returns the value to minimise, named scalar
+//! The study engine knows nothing of hands: task files (grip, pinch) implement
+//! [`StudyObjective`] as the `handsim` crate's `task::TaskObjective`. An evaluation returns the value to minimise, named scalar
 //! metrics (for the summary statistics and `runs.csv`) and a free-form report (the best run's
 //! report becomes `summary.json`'s `best`).
 
