@@ -11,7 +11,8 @@
 //! | outputs per row (weld reaction, constraint force) | `outputs` |
 //! | contact normal force per surface and group | `contact_normal` |
 //! | objective terms, time means, wrist drift | `objective` |
-//! | the result and `report.json`, files written | `report` |
+//! | the result and `report.json` | `report` |
+//! | the files of a run (`.sto`, `report.json`) | `task_files` |
 //! | `grip.sto` | `grip_table` |
 //! | a task as a study's objective (parameters, metrics, hash) | `task_objective` |
 //! | SHA-256 of the task's files | `sha256` |
@@ -22,6 +23,7 @@ mod objective;
 mod outputs;
 mod report;
 mod sha256;
+mod task_files;
 mod task_kinematics;
 mod task_objective;
 mod task_runner;
