@@ -14,14 +14,18 @@
 //! | the result and `report.json` | `report` |
 //! | the files of a run (`.sto`, `report.json`) | `task_files` |
 //! | `grip.sto` | `grip_table` |
+//! | a task as a study's objective (parameters, metrics, hash) | `task_objective` |
+//! | SHA-256 of the task's files | `sha256` |
 
 mod contact_normal;
 mod grip_table;
 mod objective;
 mod outputs;
 mod report;
+mod sha256;
 mod task_files;
 mod task_kinematics;
+mod task_objective;
 mod task_runner;
 mod vector;
 
@@ -32,5 +36,7 @@ pub use objective::{
 };
 pub use outputs::OutputSeries;
 pub use report::{TaskResult, REPORT_SCHEMA};
+pub use sha256::Sha256;
 pub use task_kinematics::SimulatorKinematics;
+pub use task_objective::TaskObjective;
 pub use task_runner::{RunOptions, TaskOptions, TaskRunner};

@@ -25,6 +25,11 @@
 //!   --out DIR` — a task file applied, and run end to end (see [`task`]).
 //! * `handsim task export TASK (--controls FILE.json | --controls-at VALUE) --out DIR` — a task
 //!   as an experiment OpenSim runs by itself (see [`task_export`]).
+//! * `handsim study TASK [--runs N] [--optimizer sa|cmaes] [--seed S] [--threads T]
+//!   [--max-evaluations E] [--shard I/N] [--resume] [--postures all] --out DIR` and
+//!   `handsim study merge DIR... --out DIR` — seeded, parallel, resumable optimisation studies
+//!   of a task (see [`study`]).
+//! * `handsim plot STUDY_DIR... --out DIR` — the SVG figures of study folders (see [`plot`]).
 //!
 //! Errors are printed as `error: <located message>` on stderr with exit code 2.
 #![warn(missing_docs)]
@@ -37,7 +42,9 @@ mod forward;
 mod inspect;
 mod inverse_dynamics;
 mod opensim_script;
+mod plot;
 mod static_opt;
+mod study;
 mod task;
 mod task_export;
 mod task_grasp;
@@ -99,6 +106,12 @@ enum Command {
     /// Task files (handsim-task-1): show the applied task, run it, export it for OpenSim.
     #[command(subcommand)]
     Task(task::TaskCommand),
+    /// Optimisation studies of a task: many seeded runs in parallel, checkpointed, resumable,
+    /// sharded; `study merge` combines shards.
+    Study(study::StudyArgs),
+    /// SVG figures of study folders (grip by posture, digit shares, activations, pinch
+    /// components, convergence).
+    Plot(plot::PlotArgs),
 }
 
 #[derive(Subcommand, Debug)]
@@ -126,6 +139,8 @@ fn main() -> ExitCode {
         Command::Bench(BenchCommand::Paths(args)) => bench::run_paths(&args),
         Command::Bench(BenchCommand::Forward(args)) => bench_forward::run_forward(&args),
         Command::Task(command) => task::run(&command),
+        Command::Study(args) => study::run(&args),
+        Command::Plot(args) => plot::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,7 +1,8 @@
-//! The CLI's `forward`, `analyze`, `inverse-dynamics`, `static-opt` and `task` commands go through the facade (`handsim::Simulator`,
-//! `ForwardRun`, `Trajectory`), not the internals it covers: their sources name none of the
-//! simulator's internal entry points. (`bench paths` keeps `State` for its timed loop;
-//! `inspect` describes models that may not build; `bench forward` times the integrator.)
+//! The CLI's `forward`, `analyze`, `inverse-dynamics`, `static-opt`, `task`, `study` and `plot`
+//! commands go through the facade (`handsim::Simulator`, `ForwardRun`, `Trajectory`, the task
+//! runner), not the internals it covers: their sources name none of the simulator's internal
+//! entry points. (`bench paths` keeps `State` for its timed loop; `inspect` describes models
+//! that may not build; `bench forward` times the integrator.)
 
 use std::path::Path;
 
@@ -28,6 +29,8 @@ fn forward_and_analyze_use_only_the_facade() {
         "inverse_dynamics.rs",
         "static_opt.rs",
         "task.rs",
+        "study.rs",
+        "plot.rs",
     ] {
         let text = std::fs::read_to_string(src.join(file)).unwrap();
         for (n, line) in text.lines().enumerate() {
