@@ -81,6 +81,9 @@ def strip_code(text: str) -> str:
 
 def expand_use_tree(tree: str) -> list[list[str]]:
     """`a::{b, c::{d, e as f}, *}` → [[a,b],[a,c,d],[a,c,e],[a,*]]."""
+    # `e as f` renames an import: drop the alias while the spaces still separate it (stripping
+    # the spaces first would turn `task_kinematics` into a false `t as k_kinematics`).
+    tree = re.sub(r"\s+as\s+[A-Za-z_][A-Za-z_0-9]*", "", tree)
     tree = re.sub(r"\s+", "", tree)
 
     def split_top(s: str) -> list[str]:
@@ -109,10 +112,7 @@ def expand_use_tree(tree: str) -> list[list[str]]:
                 for tail in rec(part):
                     res.append(prefix + tail)
             return res
-        s = re.sub(r"as[A-Za-z_0-9]+$", "", s) if "as" in s and "::" in s else s
-        segs = [p for p in s.split("::") if p]
-        segs = [re.sub(r"^(.*?)as[A-Za-z_].*$", r"\1", x) if x not in ("self",) and re.search(r"[a-z0-9_]as[A-Z_a-z]", x) else x for x in segs]
-        return [segs]
+        return [[p for p in s.split("::") if p]]
 
     return [p for p in rec(tree) if p]
 
