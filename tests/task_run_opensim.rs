@@ -6,7 +6,8 @@
 //!
 //! Tolerances: states within issue 4's bounds (`check_states`); the runner's weld grip output
 //! within 1 % of the range of OpenSim's weld reaction (JointReaction on the dynamometer in
-//! thirdmc) projected on the task's squeeze direction, as the issue asks.
+//! thirdmc) projected on the task's squeeze direction, and the contact force records within 1 %
+//! of their scale, as the issue asks.
 
 mod support {
     pub mod task_trajectory_check;
@@ -16,7 +17,7 @@ use handsim::task::{RunOptions, TaskOptions, TaskRunner};
 use handsim_tasks::ControlValues;
 use handsim_testdata::repo_root;
 use serde_json::Value;
-use support::task_trajectory_check::{check_series, check_states, Table};
+use support::task_trajectory_check::{check_columns, check_series, check_states, Table};
 
 const ARMS: &str = "arms/Hand_Wrist_Model_for_development.osim";
 
@@ -61,6 +62,17 @@ fn task_run_equals_opensims_run_of_the_export() {
     let states = Table::from_storage(&result.trajectory.states_table().unwrap());
     let os_states = Table::read(&refdir.join("arms_grip.states.sto"));
     check_states("arms_grip task run", &states, &os_states);
+
+    let forces = Table::from_storage(&result.trajectory.forces_table().unwrap());
+    let os_forces = Table::read(&refdir.join("arms_grip.forces.sto"));
+    let (rel, label, scale) = check_columns(
+        "contact records",
+        &forces,
+        &os_forces,
+        |l| l.starts_with("grip_contact") && l.contains(".force."),
+        0.01,
+    );
+    eprintln!("contact records: worst {rel:.3e} of scale {scale:.3e} N ({label})");
 
     let grip = runner
         .applied()
