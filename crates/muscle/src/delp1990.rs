@@ -127,14 +127,6 @@ pub struct Delp1990Muscle {
     curves: Curves,
 }
 
-fn invalid(property: &'static str, value: f64, message: &str) -> MuscleError {
-    MuscleError::InvalidProperty {
-        property,
-        value,
-        message: message.into(),
-    }
-}
-
 impl Delp1990Muscle {
     /// Checks the properties (OpenSim checks none; as for Schutte, values that only give NaN or
     /// a division by zero — `l_opt`, `l_s`, τ, `mass` ≤ 0, F_iso < 0 — and the two `ignore_*`
@@ -142,14 +134,14 @@ impl Delp1990Muscle {
     pub fn new(params: Delp1990Parameters) -> Result<Self, MuscleError> {
         let p = &params;
         if p.ignore_activation_dynamics {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "ignore_activation_dynamics",
                 1.0,
                 "Delp1990Muscle_Deprecated::ignore_activation_dynamics flag is not currently implemented",
             ));
         }
         if p.ignore_tendon_compliance {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "ignore_tendon_compliance",
                 1.0,
                 "Delp1990Muscle_Deprecated::ignore_tendon_compliance flag is not currently implemented",
@@ -163,11 +155,11 @@ impl Delp1990Muscle {
         ];
         for (name, value) in positive {
             if !(value >= ROUNDOFF_ERROR) {
-                return Err(invalid(name, value, "must be > 0"));
+                return Err(MuscleError::invalid_property(name, value, "must be > 0"));
             }
         }
         if !(p.max_isometric_force >= 0.0) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "max_isometric_force",
                 p.max_isometric_force,
                 "must be >= 0",

@@ -38,6 +38,17 @@ pub enum MuscleError {
     Singular(&'static str),
 }
 
+impl MuscleError {
+    /// [`MuscleError::InvalidProperty`] for OpenSim property `property` holding `value`.
+    pub(crate) fn invalid_property(property: &'static str, value: f64, message: &str) -> Self {
+        MuscleError::InvalidProperty {
+            property,
+            value,
+            message: message.into(),
+        }
+    }
+}
+
 /// Failure of the static fibre-length equilibrium (OpenSim's `MuscleCannotEquilibrate`).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EquilibriumError {

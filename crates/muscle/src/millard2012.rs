@@ -249,14 +249,6 @@ pub struct Millard2012Muscle {
     min_fiber_length_along_tendon: f64,
 }
 
-fn invalid(property: &'static str, value: f64, message: &str) -> MuscleError {
-    MuscleError::InvalidProperty {
-        property,
-        value,
-        message: message.into(),
-    }
-}
-
 impl Millard2012Muscle {
     /// Finalizes the properties as OpenSim's `extendFinalizeFromProperties` does, then builds
     /// the curves.
@@ -270,21 +262,21 @@ impl Millard2012Muscle {
     pub fn new(raw: Millard2012Parameters) -> Result<Self, MuscleError> {
         let mut p = raw;
         if !(p.max_isometric_force >= 0.0) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "max_isometric_force",
                 p.max_isometric_force,
                 "must be >= 0",
             ));
         }
         if !(p.tendon_slack_length > 0.0) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "tendon_slack_length",
                 p.tendon_slack_length,
                 "must be > 0",
             ));
         }
         if !(p.max_contraction_velocity > 0.0) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "max_contraction_velocity",
                 p.max_contraction_velocity,
                 "must be > 0",
@@ -297,14 +289,14 @@ impl Millard2012Muscle {
         let sqrt_eps = f64::EPSILON.sqrt();
         let fvp = &mut p.force_velocity;
         if fvp.concentric_slope_near_vmax < sqrt_eps {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "ForceVelocityCurve:concentric_slope_near_vmax",
                 fvp.concentric_slope_near_vmax,
                 "slope near concentric vmax cannot be less than SimTK::SqrtEps (1.49e-8)",
             ));
         }
         if fvp.eccentric_slope_near_vmax < sqrt_eps {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "ForceVelocityCurve:eccentric_slope_near_vmax",
                 fvp.eccentric_slope_near_vmax,
                 "slope near eccentric vmax cannot be less than SimTK::SqrtEps (1.49e-8)",
@@ -319,14 +311,14 @@ impl Millard2012Muscle {
         };
         if variant == Millard2012Variant::ClassicHill {
             if p.minimum_activation < 0.01 {
-                return Err(invalid(
+                return Err(MuscleError::invalid_property(
                     "minimum_activation",
                     p.minimum_activation,
                     "cannot be less than 0.01 with the classic Hill model and an elastic tendon",
                 ));
             }
             if p.min_control < p.minimum_activation {
-                return Err(invalid(
+                return Err(MuscleError::invalid_property(
                     "min_control",
                     p.min_control,
                     "cannot be less than minimum_activation",
@@ -358,14 +350,14 @@ impl Millard2012Muscle {
                 fvp.eccentric_slope_at_vmax = 0.0;
             }
             if p.minimum_activation < 0.0 {
-                return Err(invalid(
+                return Err(MuscleError::invalid_property(
                     "minimum_activation",
                     p.minimum_activation,
                     "cannot be less than zero",
                 ));
             }
             if p.min_control < p.minimum_activation {
-                return Err(invalid(
+                return Err(MuscleError::invalid_property(
                     "min_control",
                     p.min_control,
                     "cannot be less than minimum_activation",

@@ -147,27 +147,19 @@ pub struct Schutte1993Muscle {
     curves: Curves,
 }
 
-fn invalid(property: &'static str, value: f64, message: &str) -> MuscleError {
-    MuscleError::InvalidProperty {
-        property,
-        value,
-        message: message.into(),
-    }
-}
-
 impl Schutte1993Muscle {
     /// Checks the properties (see the module documentation) and builds the curves.
     pub fn new(params: Schutte1993Parameters) -> Result<Self, MuscleError> {
         let p = &params;
         if p.ignore_activation_dynamics {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "ignore_activation_dynamics",
                 1.0,
                 "Schutte1993Muscle_Deprecated::ignore_activation_dynamics flag is not currently implemented",
             ));
         }
         if p.ignore_tendon_compliance {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "ignore_tendon_compliance",
                 1.0,
                 "Schutte1993Muscle_Deprecated::ignore_tendon_compliance flag is not currently implemented",
@@ -181,11 +173,11 @@ impl Schutte1993Muscle {
         ];
         for (name, value) in positive {
             if !(value >= ROUNDOFF_ERROR) {
-                return Err(invalid(name, value, "must be > 0"));
+                return Err(MuscleError::invalid_property(name, value, "must be > 0"));
             }
         }
         if !(p.max_isometric_force >= 0.0) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "max_isometric_force",
                 p.max_isometric_force,
                 "must be >= 0",

@@ -121,14 +121,6 @@ pub struct Thelen2003Muscle {
     activation: FirstOrderActivation,
 }
 
-fn invalid(property: &'static str, value: f64, message: &str) -> MuscleError {
-    MuscleError::InvalidProperty {
-        property,
-        value,
-        message: message.into(),
-    }
-}
-
 impl Thelen2003Muscle {
     /// Checks the properties in the order of OpenSim's `extendFinalizeFromProperties` (then
     /// the pennation and activation sub-models', then `initSystem`'s refusal of the two
@@ -151,28 +143,36 @@ impl Thelen2003Muscle {
         ];
         for (name, value) in positive {
             if !(value > 0.0) {
-                return Err(invalid(name, value, "must be greater than zero"));
+                return Err(MuscleError::invalid_property(
+                    name,
+                    value,
+                    "must be greater than zero",
+                ));
             }
         }
         if !(p.flen > 1.0) {
-            return Err(invalid("Flen", p.flen, "must be greater than 1.0"));
+            return Err(MuscleError::invalid_property(
+                "Flen",
+                p.flen,
+                "must be greater than 1.0",
+            ));
         }
         if !(p.fv_linear_extrap_threshold > 1.0 / p.flen) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "fv_linear_extrap_threshold",
                 p.fv_linear_extrap_threshold,
                 "F-v extrapolation threshold must be greater than 1.0/Flen",
             ));
         }
         if p.minimum_activation < 0.01 {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "minimum_activation",
                 p.minimum_activation,
                 "minimum activation cannot be less than 0.01",
             ));
         }
         if p.min_control < p.minimum_activation {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "min_control",
                 p.min_control,
                 "minimum control cannot be less than minimum activation",
@@ -189,35 +189,35 @@ impl Thelen2003Muscle {
             p.minimum_activation,
         )?;
         if p.ignore_activation_dynamics {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "ignore_activation_dynamics",
                 1.0,
                 "Thelen2003Muscle::ignore_activation_dynamics flag is not currently implemented",
             ));
         }
         if p.ignore_tendon_compliance {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "ignore_tendon_compliance",
                 1.0,
                 "Thelen2003Muscle::ignore_tendon_compliance flag is not currently implemented",
             ));
         }
         if !(p.tendon_slack_length > 0.0) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "tendon_slack_length",
                 p.tendon_slack_length,
                 "must be > 0",
             ));
         }
         if !(p.max_contraction_velocity > 0.0) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "max_contraction_velocity",
                 p.max_contraction_velocity,
                 "must be > 0",
             ));
         }
         if !(p.max_isometric_force >= 0.0) {
-            return Err(invalid(
+            return Err(MuscleError::invalid_property(
                 "max_isometric_force",
                 p.max_isometric_force,
                 "must be >= 0",
